@@ -9,6 +9,6 @@ target_compile_definitions(_core PRIVATE
 # The drivers bindings (MotorDriver, calibration).
 target_sources(_core PRIVATE drivers.cpp)
 target_link_libraries(_core PRIVATE nico::drivers)
-target_sources(_core PRIVATE control.cpp)
+target_sources(_core PRIVATE control.cpp gyro_integrator.cpp)
 target_link_libraries(_core PRIVATE nico::control)
 install(TARGETS _core DESTINATION nico)

@@ -11,4 +11,5 @@ void bind_sim_camera(pybind11::module_& m);
 void bind_vision(pybind11::module_& m);
 void bind_runtime(pybind11::module_& m);
 void bind_control(pybind11::module_& m);
+void bind_gyro_integrator(pybind11::module_& m);
 }  // namespace nico::bindings

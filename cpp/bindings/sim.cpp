@@ -130,6 +130,9 @@ void bind_sim(py::module_& m) {
                     "Joint positions in `joints` order [rad or m].")
       .def("forward_kinematics", &World::forward_kinematics)
       .def("site_position", &World::site_position, py::arg("name"), "World position of a site [m].")
+      .def(
+          "camera_pose", [](const World& w, const std::string& name) { return w.camera_pose(name).matrix(); },
+          py::arg("name"), "4x4 camera-to-world transform, vision axes (x right, y down, z forward) [m].")
       .def("set_controls", &World::set_controls, py::arg("ctrl"))
       .def("step", &World::step, py::arg("seconds"), py::call_guard<py::gil_scoped_release>())
       .def_property_readonly("time", &World::time)

@@ -436,18 +436,21 @@ void bind_vision(py::module_& m) {
   // ---- pipeline ----
   py::class_<StereoPipelineConfig>(m, "StereoPipelineConfig")
       .def(py::init([](Interpolation interpolation, bool correct_whole_frame, std::optional<BlobParams> blob,
-                       TriangulationMethod method, double half_px, double sphere_radius_mm) {
-             return StereoPipelineConfig{interpolation, correct_whole_frame, blob.value_or(BlobParams{}), method,
-                                         half_px,       sphere_radius_mm};
+                       TriangulationMethod method, double half_px, double sphere_radius_mm, double min_area_fraction) {
+             return StereoPipelineConfig{
+                 interpolation,    correct_whole_frame, blob.value_or(BlobParams{}), method, half_px,
+                 sphere_radius_mm, min_area_fraction};
            }),
            "interpolation"_a = Interpolation::kIntegerPart, "correct_whole_frame"_a = false, "blob"_a = py::none(),
-           "method"_a = TriangulationMethod::kAuto, "half_px"_a = 0.5, "sphere_radius_mm"_a = 0.0)
+           "method"_a = TriangulationMethod::kAuto, "half_px"_a = 0.5, "sphere_radius_mm"_a = 0.0,
+           "min_area_fraction"_a = 0.0)
       .def_readwrite("interpolation", &StereoPipelineConfig::interpolation)
       .def_readwrite("correct_whole_frame", &StereoPipelineConfig::correct_whole_frame)
       .def_readwrite("blob", &StereoPipelineConfig::blob)
       .def_readwrite("method", &StereoPipelineConfig::method)
       .def_readwrite("half_px", &StereoPipelineConfig::half_px)
-      .def_readwrite("sphere_radius_mm", &StereoPipelineConfig::sphere_radius_mm);
+      .def_readwrite("sphere_radius_mm", &StereoPipelineConfig::sphere_radius_mm)
+      .def_readwrite("min_area_fraction", &StereoPipelineConfig::min_area_fraction);
   py::class_<StereoObservation>(m, "StereoObservation")
       .def_readonly("object", &StereoObservation::object)
       .def_readonly("visible", &StereoObservation::visible)

@@ -237,6 +237,8 @@
           <body name="right_shoulder" pos="0 -0.085 0">
             <joint name="right_shoulder_roll" class="shoulder" axis="-1 0 0" range="-0.2618 1.5708"/>
             <geom name="right_shoulder" type="sphere" size="0.026" mass="0.05" material="dark"/>
+            <!-- Centre of the shoulder's two axes: the pointing angle's vertex (evaluation only). -->
+            <site name="right_shoulder" pos="0 0 0" size="0.003"/>
             <body name="right_upper_arm">
               <joint name="right_shoulder_pitch" class="shoulder" axis="0 -1 0" range="-0.5236 2.618"/>
               <geom name="right_upper_arm" class="upper_arm" fromto="0 0 -0.02 0 0 -0.095" size="0.02" mass="0.2"/>

@@ -263,5 +263,8 @@ def calibrate_cameras(
         emit_json({**cc.plain_metrics(metrics), "output": str(folder)})
 
 
+from nico import cli_reaching  # noqa: E402,F401  (registers babble and reach on app)
+
+
 def main() -> None:
     app()

@@ -215,12 +215,18 @@ def ball_pipeline(
     objects: Sequence[ObjectColour] | None = None,
     interpolation: Interpolation = Interpolation.INTEGER_PART,
     correct_whole_frame: bool = False,
+    min_area_fraction: float = 0.0,
 ) -> StereoPipeline:
-    """A pipeline for the phi 19.05 mm balls (centroids corrected for the sphere's perspective)."""
+    """A pipeline for the phi 19.05 mm balls (centroids corrected for the sphere's perspective).
+
+    ``min_area_fraction`` > 0 reports a ball partly hidden (e.g. behind the hand) when its blob covers less
+    than that fraction of a whole ball's image: its centroid would be biased.
+    """
     config = StereoPipelineConfig(
         interpolation=interpolation,
         correct_whole_frame=correct_whole_frame,
         sphere_radius_mm=BALL_RADIUS_MM,
+        min_area_fraction=min_area_fraction,
     )
     return StereoPipeline(rig, list(objects) if objects is not None else None, config)
 

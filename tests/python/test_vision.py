@@ -254,3 +254,17 @@ def test_analytic_perception_reports_not_visible():
     assert V.perceive_point(rig, pts[1]).reason == "non-finite point"
     z = V.triangulate_pixels(rig, np.array([160.0, 120.0]), np.array([160.0, 120.0]))
     assert not z.valid and "disparity" in z.reason
+
+
+def test_a_partly_hidden_ball_is_reported_not_located():
+    rig = V.StereoRig.nico_default(320, 240)
+    left, right = _render(rig, [V.SphereSpec([10.0, 0.0, 200.0], V.BALL_RADIUS_MM, _rgb8("green"))])
+    assert V.ball_pipeline(rig, min_area_fraction=0.7).locate(left, right, "hand_ball").visible
+    u = int(round(rig.left.cx + rig.left.fx * 10.0 / 200.0))
+    left[:, u:] = (40, 40, 40)  # a dark hand covers the ball's right half in the left view
+    o = V.ball_pipeline(rig, min_area_fraction=0.7).locate(left, right, "hand_ball")
+    assert not o.visible
+    assert o.reason.startswith("left: partly hidden (")
+    assert V.ball_pipeline(rig).locate(left, right, "hand_ball").visible  # the check is off by default
+    with pytest.raises(V.VisionError, match="min_area_fraction"):
+        V.ball_pipeline(rig, min_area_fraction=1.5)

@@ -1,5 +1,6 @@
 # Control: ITGA reaching (Table 4.1) and pointing at the singularity (§5.2). Eigen only.
 add_library(nico_control STATIC
+  gyro_integrator.cpp
   itga.cpp
   pointing.cpp
   pseudo_inverse.cpp)

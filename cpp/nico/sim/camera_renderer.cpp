@@ -57,6 +57,7 @@ struct RenderPlan {
 };
 
 struct CameraRenderer::Impl {
+  const World& world;
   const mjModel* m;
   mjData* d;
   RendererOptions options;
@@ -71,7 +72,7 @@ struct CameraRenderer::Impl {
   std::vector<unsigned char> ideal_pixels;                 ///< bottom-up RGB as OpenGL reads it
   cv::Mat canvas_scratch;                                  ///< supersampled output before area-averaging
 
-  explicit Impl(World& w, RendererOptions o) : m(w.mj_model()), d(w.mj_data()), options(o) {
+  explicit Impl(World& w, RendererOptions o) : world(w), m(w.mj_model()), d(w.mj_data()), options(o) {
     if (options.supersample < 0 || options.supersample > 2)
       throw std::invalid_argument("supersample must be 0 (automatic), 1 or 2, got " +
                                   std::to_string(options.supersample));
@@ -227,15 +228,7 @@ struct CameraRenderer::Impl {
   }
 
   /// Camera pose in the vision convention; refreshes MuJoCo's derived camera poses first.
-  Eigen::Isometry3d camera_to_world(int camera) const {
-    mj_camlight(m, d);
-    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rotation(d->cam_xmat + 9 * camera);
-    // MuJoCo cameras look along their -z with +y up: vision axes are (x, -y, -z) of that frame.
-    pose.linear() = rotation * Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
-    pose.translation() = Eigen::Map<const Eigen::Vector3d>(d->cam_xpos + 3 * camera);
-    return pose;
-  }
+  Eigen::Isometry3d camera_to_world(int camera) const { return world.camera_pose(camera); }
 };
 
 CameraRenderer::CameraRenderer(World& world, RendererOptions options) : impl_(std::make_unique<Impl>(world, options)) {}

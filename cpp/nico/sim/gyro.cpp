@@ -25,10 +25,18 @@ Eigen::Vector3d Gyro::true_angular_velocity() const {
   return Eigen::Map<const Eigen::Vector3d>(world_.mj_data()->sensordata + address_);
 }
 
+void Gyro::accumulate() {
+  rate_sum_ += true_angular_velocity();
+  ++rate_count_;
+}
+
 void Gyro::sample(int64_t utime) {
   std::normal_distribution<double> noise(0.0, 1.0);
   latest_.utime = utime;
-  latest_.angular_velocity = true_angular_velocity() + options_.bias;
+  latest_.angular_velocity =
+      (rate_count_ > 0 ? Eigen::Vector3d(rate_sum_ / rate_count_) : true_angular_velocity()) + options_.bias;
+  rate_sum_.setZero();
+  rate_count_ = 0;
   if (options_.noise_std > 0)
     for (int i = 0; i < 3; ++i) latest_.angular_velocity[i] += options_.noise_std * noise(rng_);
 }

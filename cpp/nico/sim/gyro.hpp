@@ -1,6 +1,7 @@
 #pragma once
 /// The head's gyroscope: angular velocity from the model's gyro sensor plus a constant bias and
-/// white noise, sampled once per tick.
+/// white noise, reported once per tick as the mean over the tick of the rate read at every physics
+/// step (the decimating output filter of a real IMU), so integrating the reports loses little.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -28,7 +29,10 @@ class Gyro {
   /// Throws std::out_of_range if the model has no gyro sensor of that name.
   Gyro(const World& world, GyroOptions options, uint64_t seed);
 
-  /// Takes a measurement of the current state (called by the Simulator on each tick).
+  /// Adds the current true rate to the running mean (called by the Simulator after each physics step).
+  void accumulate();
+  /// Reports the mean rate since the last report (the current rate if nothing was accumulated), plus
+  /// bias and noise (called by the Simulator at the end of each tick).
   void sample(int64_t utime);
   /// The latest measurement.
   const ImuSample& latest() const { return latest_; }
@@ -43,6 +47,8 @@ class Gyro {
   GyroOptions options_;
   int address_ = 0;
   std::mt19937_64 rng_;
+  Eigen::Vector3d rate_sum_ = Eigen::Vector3d::Zero();
+  int rate_count_ = 0;
   ImuSample latest_;
 };
 

@@ -68,6 +68,7 @@ void Simulator::tick() {
   for (int s = 0; s < steps; ++s) {
     for (int j = 0; j < n; ++j) d->ctrl[actuator_of_[j]] = motors_[j].control(joint_position(j), dt);
     mj_step(m, d);
+    gyro_->accumulate();
   }
   mj_forward(m, d);  // positions, sensors and truth of the state the tick ends in
   for (int j = 0; j < n; ++j) motors_[j].update_status(joint_position(j), joint_velocity(j));

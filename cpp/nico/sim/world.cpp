@@ -70,6 +70,19 @@ Eigen::Vector3d World::site_position(const std::string& name) const {
   return Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * id);
 }
 
+Eigen::Isometry3d World::camera_pose(const std::string& name) const { return camera_pose(id_of(mjOBJ_CAMERA, name)); }
+
+Eigen::Isometry3d World::camera_pose(int camera) const {
+  if (camera < 0 || camera >= model_->ncam) throw std::out_of_range("no camera with id " + std::to_string(camera));
+  mj_camlight(model_.get(), data_.get());
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rotation(data_->cam_xmat + 9 * camera);
+  // MuJoCo cameras look along their -z with +y up: vision axes are (x, -y, -z) of that frame.
+  pose.linear() = rotation * Eigen::Vector3d(1.0, -1.0, -1.0).asDiagonal();
+  pose.translation() = Eigen::Map<const Eigen::Vector3d>(data_->cam_xpos + 3 * camera);
+  return pose;
+}
+
 void World::set_controls(const Eigen::VectorXd& ctrl) {
   if (ctrl.size() != model_->nu)
     throw std::invalid_argument("expected " + std::to_string(model_->nu) + " controls, got " +

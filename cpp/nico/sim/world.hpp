@@ -2,6 +2,7 @@
 /// The MuJoCo 2.2 world: a loaded MJCF model and its state. The only MuJoCo user in the core.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <memory>
 #include <string>
 #include <vector>
@@ -41,6 +42,12 @@ class World {
   void forward_kinematics();
   /// World position of a named site [m]; throws std::out_of_range if absent.
   Eigen::Vector3d site_position(const std::string& name) const;
+
+  /// Pose of a named camera in the world frame, vision axes (x right, y down, z forward) [m]; up to date
+  /// with the joint positions after forward_kinematics() or step(). Throws std::out_of_range if absent.
+  Eigen::Isometry3d camera_pose(const std::string& name) const;
+  /// The same by camera id (0 <= id < number of cameras).
+  Eigen::Isometry3d camera_pose(int camera) const;
 
   /// Actuator controls in actuator_names() order, clamped by MuJoCo to each ctrlrange.
   void set_controls(const Eigen::VectorXd& ctrl);

@@ -16,6 +16,8 @@ BlobParams checked(BlobParams p, const StereoPipelineConfig& c) {
   if (!(std::isfinite(c.sphere_radius_mm) && c.sphere_radius_mm >= 0.0)) {
     throw VisionError("sphere_radius_mm must be finite and >= 0");
   }
+  if (!(c.min_area_fraction >= 0.0 && c.min_area_fraction < 1.0))
+    throw VisionError("min_area_fraction must be in [0, 1)");
   return p;
 }
 
@@ -33,6 +35,19 @@ StereoPipeline::StereoPipeline(const StereoRig& rig, std::vector<ObjectColour> o
       left_lut_(rig.left(), config.interpolation),
       right_lut_(rig.right(), config.interpolation),
       detector_(std::move(objects), checked(config.blob, config)) {}
+
+std::string StereoPipeline::hidden_part(const Eigen::Vector3d& position_mm, const Blob& left, const Blob& right) const {
+  std::string reason;
+  const auto check = [&](const char* side, const CameraModel& camera, const Eigen::Vector3d& X, const Blob& blob) {
+    const auto whole = sphere_image_area(camera, X, config_.sphere_radius_mm);
+    if (!whole || blob.area_px >= config_.min_area_fraction * *whole) return;
+    reason += (reason.empty() ? "" : "; ") + std::string(side) + ": partly hidden (" +
+              std::to_string(static_cast<int>(100.0 * blob.area_px / *whole)) + "% of a whole ball's area)";
+  };
+  check("left", rig_.left(), position_mm, left);
+  check("right", rig_.right(), rig_.to_right(position_mm), right);
+  return reason;
+}
 
 StereoObservation StereoPipeline::combine(const std::string& object, const Blob& left, const Blob& right) const {
   StereoObservation obs;
@@ -64,6 +79,10 @@ StereoObservation StereoPipeline::combine(const std::string& object, const Blob&
   if (!obs.estimate.valid) {
     obs.reason = obs.estimate.reason;
     return obs;
+  }
+  if (config_.sphere_radius_mm > 0.0 && config_.min_area_fraction > 0.0) {
+    obs.reason = hidden_part(obs.estimate.position_mm, left, right);
+    if (!obs.reason.empty()) return obs;
   }
   obs.visible = true;
   return obs;

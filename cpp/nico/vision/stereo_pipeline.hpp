@@ -26,6 +26,9 @@ struct StereoPipelineConfig {
   /// > 0: the objects are balls of this radius [mm]; each centroid is corrected for the perspective offset
   /// of the sphere's image ellipse (sphere_projection.hpp) and the point re-triangulated. 0: off.
   double sphere_radius_mm = 0.0;
+  /// With sphere_radius_mm > 0: a ball whose blob covers less than this fraction of the area a whole ball
+  /// at the triangulated position would is reported partly hidden (occluded), not visible. 0: off.
+  double min_area_fraction = 0.0;
 };
 
 /// One object's stereo observation.
@@ -66,6 +69,9 @@ class StereoPipeline {
   StereoObservation combine(const std::string& object, const Blob& left, const Blob& right) const;
 
  private:
+  /// Why the ball at position_mm is partly hidden in either view ("" when neither blob is too small).
+  std::string hidden_part(const Eigen::Vector3d& position_mm, const Blob& left, const Blob& right) const;
+
   StereoRig rig_;
   StereoPipelineConfig config_;
   UndistortLut left_lut_, right_lut_;

@@ -1,0 +1,257 @@
+"""The reaching and pointing experiments of issue 6 on one babbling dataset: blind ITGA in its four
+variants (Fig. 4.8), small steps (Fig. 4.10), the §4.3 two-resolution protocol with visual feedback,
+the neck-babbled model (§5.1, Fig. 5.4) and pointing at out-of-reach targets (§5.2) — scored by the exact
+kinematics, written to a folder with their configuration, metrics and figures.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+from nico import reaching, vision
+from nico.babbling import BabbleDataset
+from nico.kinematics import ArmKinematics
+
+THESIS_NUMBERS = {
+    "blind_mean_error_mm": "< 5 (Fig. 4.8: almost all errors below 5 mm)",
+    "fJ_step2_mean_error_mm": "0.26 (Fig. 4.10, learned at 80x60)",
+    "neck_blind_mean_error_mm": "about 20 (§5.1)",
+    "hidden_units": "about 100 (§4.3)",
+}
+
+
+@dataclasses.dataclass
+class ReachConfig:
+    targets: int = 100  #: reachable targets per test
+    pointing_targets: int = 20  #: out-of-reach targets
+    seed: int = 100  #: seeds the targets (apart from babbling's seed)
+    spread: float = 130.0
+    step_size: float = 10.0  #: mm, blind ITGA (Fig. 4.8)
+    small_step: float = 2.0  #: mm, ITGA(f, J~) of Fig. 4.10
+    feedback_width: int = 640  #: resolution of the fine phase of §4.3
+    feedback_tolerance: float = 0.0  #: mm; 0 = Table 4.1's stop (first step with alpha = 1)
+
+
+def _summary(errors: np.ndarray) -> dict:
+    return {
+        "mean_mm": float(np.mean(errors)),
+        "median_mm": float(np.median(errors)),
+        "p90_mm": float(np.percentile(errors, 90)),
+        "max_mm": float(np.max(errors)),
+        "fraction_below_5mm": float(np.mean(errors < 5.0)),
+    }
+
+
+def run(
+    dataset: BabbleDataset,
+    config: ReachConfig,
+    neck_dataset: BabbleDataset | None = None,
+    progress: Callable[[str], None] | None = None,
+) -> dict:
+    """All tests on ``dataset`` (head fixed); the neck tests too when ``neck_dataset`` is given."""
+    say = progress or (lambda _: None)
+    start = time.perf_counter()
+    width = int(dataset.config["width"])
+    rig = vision.peripheral_rig_from_model(width, width * 3 // 4)
+    fine_rig = vision.peripheral_rig_from_model(config.feedback_width, config.feedback_width * 3 // 4)
+    arm = ArmKinematics()
+    say("training the forward model (knee margin)")
+    model = reaching.train_forward_model(dataset.theta_deg, dataset.x_mm, config.spread)
+    rng = np.random.default_rng(config.seed)
+    targets, _ = reaching.visible_targets(arm, rig, config.targets, rng)
+
+    tests: dict[str, dict] = {}
+    paths: dict[str, list] = {}
+    for variant in reaching.VARIANTS:
+        say(f"ITGA({variant}) step {config.step_size:g} mm")
+        results = [reaching.reach(model.net, arm, t, variant, config.step_size) for t in targets]
+        tests[f"{variant}_step{config.step_size:g}"] = {
+            **_summary(reaching.final_errors(arm, results, targets)),
+            "converged_fraction": float(np.mean([r.converged for r in results])),
+            "mean_steps": float(np.mean([r.steps for r in results])),
+        }
+        paths[variant] = [np.asarray(r.positions) for r in results[:10]]
+    say(f"ITGA(fJ~) step {config.small_step:g} mm")
+    results = [reaching.reach(model.net, arm, t, "fJ~", config.small_step) for t in targets]
+    tests[f"fJ~_step{config.small_step:g}"] = _summary(reaching.final_errors(arm, results, targets))
+    say(f"§4.3 protocol, feedback at {config.feedback_width}")
+    fine = [
+        reaching.protocol_4_3(model.net, arm, t, fine_rig, tolerance=config.feedback_tolerance)[1]
+        for t in targets
+    ]
+    tests["protocol_4_3_feedback"] = {
+        **_summary(reaching.final_errors(arm, fine, targets)),
+        "feedback_steps_fraction": float(np.mean([np.mean(r.perceived) if r.steps else 0.0 for r in fine])),
+    }
+    say("pointing at out-of-reach targets")
+    far = reaching.pointing_targets(arm, config.pointing_targets, rng)
+    pointing = {}
+    for name, feedback in (("blind", None), ("feedback", reaching.analytic_feedback(arm, fine_rig))):
+        angles = [
+            reaching.pointing_angle_deg(arm, reaching.point_at(model.net, arm, t, feedback=feedback).theta, t)
+            for t in far
+        ]
+        pointing[name] = {
+            "mean_deg": float(np.mean(angles)),
+            "max_deg": float(np.max(angles)),
+            "fraction_within_3deg": float(np.mean(np.array(angles) <= 3.0)),
+        }
+    tests["pointing"] = pointing
+
+    neck = None
+    if neck_dataset is not None:
+        say("neck-babbled model")
+        neck = _neck_tests(neck_dataset, arm, rig, config, rng)
+        tests["neck"] = neck["metrics"]
+
+    blind = tests[f"f~J~_step{config.step_size:g}"]
+    metrics = {
+        "samples": len(dataset),
+        "hidden_units": model.net.num_centers,
+        "margin_mm": model.margin_mm,
+        "spread": config.spread,
+        "training_rmse_mm": float(model.net.training_curve[-1]),
+        "perception_mean_error_mm": float(dataset.perception_error_mm.mean()),
+        "blind_mean_error_mm": blind["mean_mm"],
+        "blind_fraction_below_5mm": blind["fraction_below_5mm"],
+        "fJ_step2_mean_error_mm": tests[f"fJ~_step{config.small_step:g}"]["mean_mm"],
+        "feedback_640_mean_error_mm": tests["protocol_4_3_feedback"]["mean_mm"],
+        "pointing_max_angle_deg": pointing["blind"]["max_deg"],
+        "pointing_feedback_max_angle_deg": pointing["feedback"]["max_deg"],
+        "tests": tests,
+        "wall_s": time.perf_counter() - start,
+    }
+    if neck is not None:
+        metrics["neck_blind_mean_error_mm"] = neck["metrics"]["blind"]["mean_mm"]
+        metrics["neck_feedback_curvature"] = neck["metrics"]["feedback_curvature_median"]
+    return {"metrics": metrics, "model": model, "paths": paths, "neck": neck}
+
+
+def _neck_tests(
+    dataset: BabbleDataset,
+    arm: ArmKinematics,
+    rig: vision.StereoRig,
+    config: ReachConfig,
+    rng: np.random.Generator,
+) -> dict:
+    """§5.1: f: θarm -> x' = R x (Eq. 5.4) learned with the neck moving; reaching with the head back at its
+    start posture, blind and with visual feedback (Eq. 5.5, 1 mm steps as in Fig. 5.4)."""
+    model = reaching.train_forward_model(dataset.theta_deg, dataset.x_start_frame_mm, config.spread)
+    targets, _ = reaching.visible_targets(arm, rig, config.targets, rng)
+    blind = [reaching.reach(model.net, arm, t, "f~J~", config.step_size) for t in targets]
+    feedback = reaching.analytic_feedback(arm, rig)
+    guided = [
+        reaching.reach(model.net, arm, t, "f~J~", 1.0, feedback=feedback, max_steps=1000) for t in targets
+    ]
+    curvature = [reaching.path_curvature([arm(th) for th in r.path]) for r in guided]
+    # The 9-input variant (θarm, θgyro) -> x in the current eye frame, compared by held-out RMSE.
+    inputs9 = np.hstack([dataset.theta_deg, np.degrees(dataset.head_rotation)])
+    half = len(dataset) // 2
+    net6 = reaching.train_forward_model(
+        dataset.theta_deg[:half], dataset.x_start_frame_mm[:half], config.spread
+    )
+    net9 = reaching.train_forward_model(inputs9[:half], dataset.x_mm[:half], config.spread)
+    rmse6 = np.sqrt(
+        np.mean(
+            np.sum((net6.net.predict(dataset.theta_deg[half:]) - dataset.truth_start_frame_mm[half:]) ** 2, 1)
+        )
+    )
+    rmse9 = np.sqrt(np.mean(np.sum((net9.net.predict(inputs9[half:]) - dataset.truth_mm[half:]) ** 2, 1)))
+    return {
+        "metrics": {
+            "samples": len(dataset),
+            "hidden_units": model.net.num_centers,
+            "blind": _summary(reaching.final_errors(arm, blind, targets)),
+            "feedback": _summary(reaching.final_errors(arm, guided, targets)),
+            "feedback_curvature_median": float(np.median(curvature)),
+            "gyro_rotation_error_deg_mean": float(
+                np.degrees(np.linalg.norm(dataset.head_rotation - dataset.true_head_rotation, axis=1)).mean()
+            ),
+            "heldout_rmse_6input_mm": float(rmse6),
+            "heldout_rmse_9input_mm": float(rmse9),
+        },
+        "paths": [np.array([arm(th) for th in r.path]) for r in guided[:10]],
+        "blind_paths": [np.array([arm(th) for th in r.path]) for r in blind[:10]],
+    }
+
+
+def write(result: dict, config: ReachConfig, dataset_config: dict, folder: Path) -> dict[str, Path]:
+    """config.json, metrics.json, the forward model and the figures."""
+    folder.mkdir(parents=True, exist_ok=True)
+    files = {
+        "config": folder / "config.json",
+        "metrics": folder / "metrics.json",
+        "model": folder / "forward_model.rbfn",
+    }
+    files["config"].write_text(
+        json.dumps(
+            {"reach": dataclasses.asdict(config), "babbling": dataset_config}, indent=2, sort_keys=True
+        )
+        + "\n"
+    )
+    files["metrics"].write_text(json.dumps(result["metrics"], indent=2, sort_keys=True) + "\n")
+    result["model"].net.save(str(files["model"]))
+    files.update(_figures(result, folder))
+    return files
+
+
+def _figures(result: dict, folder: Path) -> dict[str, Path]:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out = {}
+    model = result["model"]
+    knee = model.knee
+    margins = reaching.DEFAULT_MARGINS_MM
+    sizes = model.net.sizes_for_margins(margins)
+    fig, ax = plt.subplots(figsize=(5, 3.5))
+    ax.plot(margins, sizes, "o", ms=3, label="OLS hidden units")
+    split = margins[knee.split_index]
+    for line, xs in ((knee.left, [margins[0], split]), (knee.right, [split, margins[-1]])):
+        xs = np.array(xs)
+        ax.plot(xs, line.slope * xs + line.intercept, "-")
+    ax.axvline(knee.margin, color="k", ls="--", lw=1, label=f"knee {knee.margin:g} mm")
+    ax.set(xlabel="margin [mm]", ylabel="hidden units", title="Knee heuristic (Fig. 4.5/4.6)")
+    ax.legend()
+    fig.tight_layout()
+    out["fig_knee"] = folder / "knee.png"
+    fig.savefig(out["fig_knee"], dpi=110)
+    plt.close(fig)
+
+    tests = result["metrics"]["tests"]
+    fig, ax = plt.subplots(figsize=(6, 3.5))
+    names = [k for k in tests if k.startswith(("f~", "fJ", "protocol"))]
+    ax.bar(range(len(names)), [tests[n]["mean_mm"] for n in names], label="mean")
+    ax.plot(range(len(names)), [tests[n]["median_mm"] for n in names], "k_", ms=20, label="median")
+    ax.axhline(5.0, color="r", ls=":", lw=1, label="5 mm")
+    ax.set_xticks(range(len(names)), names, rotation=30, ha="right", fontsize=8)
+    ax.set(ylabel="final error [mm]", title="Reaching error by ITGA variant (true arm)")
+    ax.set_yscale("log")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    out["fig_errors"] = folder / "reach_errors.png"
+    fig.savefig(out["fig_errors"], dpi=110)
+    plt.close(fig)
+
+    if result["neck"] is not None:
+        fig, ax = plt.subplots(figsize=(5, 4))
+        for blind, guided in zip(result["neck"]["blind_paths"], result["neck"]["paths"], strict=True):
+            ax.plot(blind[:, 0], blind[:, 2], color="0.6", lw=1)
+            ax.plot(guided[:, 0], guided[:, 2], color="C0", lw=1)
+        ax.set(
+            xlabel="x [mm]", ylabel="z [mm]", title="Neck-babbled model: blind (grey), feedback (Fig. 5.4)"
+        )
+        ax.set_aspect("equal")
+        fig.tight_layout()
+        out["fig_neck_paths"] = folder / "neck_paths.png"
+        fig.savefig(out["fig_neck_paths"], dpi=110)
+        plt.close(fig)
+    return out

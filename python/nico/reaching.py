@@ -1,0 +1,193 @@
+"""Reaching and pointing experiments on the simulated Nico (thesis §4.2.3–§5.2, Fig. 4.8–4.10, 5.4, 5.9).
+
+A forward model f̃ is learned from babbling (``nico.babbling``) with the knee-chosen margin; reaches are
+scored by where the true arm ends: the exact kinematics (``nico.kinematics``) of the final θ against the
+target, in mm. Controllers are the C++ ``nico.itga`` / ``nico.point``; this module only sets up and scores.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Callable
+
+import numpy as np
+
+from nico import control, learning, vision
+from nico.kinematics import ArmKinematics
+
+#: Margins tried by the knee heuristic [mm] (the size-versus-margin curve of Fig. 4.5).
+DEFAULT_MARGINS_MM = np.round(np.arange(0.5, 12.01, 0.25), 2)
+#: ITGA's four variants (Eq. 4.9–4.12): which of f and J are learned (~) or exact.
+VARIANTS = ("f~J~", "f~J", "fJ~", "fJ")
+#: Columns of J dropped while pointing: elbow pitch, lower-arm twist and both wrist joints (0-based).
+NON_SHOULDER_COLUMNS = (2, 3, 4, 5)
+
+
+@dataclasses.dataclass
+class ForwardModel:
+    net: learning.Rbfn
+    margin_mm: float
+    knee: learning.KneeResult
+    spread: float
+
+
+def train_forward_model(
+    theta_deg: np.ndarray,
+    x_mm: np.ndarray,
+    spread: float = 130.0,
+    margins: np.ndarray = DEFAULT_MARGINS_MM,
+    max_centers: int | None = None,
+) -> ForwardModel:
+    """f̃: θ -> x by OLS with the margin the knee heuristic picks (no ground truth involved)."""
+    knee = learning.choose_margin(theta_deg, x_mm, spread, margins, max_centers=max_centers)
+    net = learning.Rbfn.fit_ols(theta_deg, x_mm, spread, knee.margin, max_centers=max_centers)
+    return ForwardModel(net=net, margin_mm=float(knee.margin), knee=knee, spread=spread)
+
+
+def variant_functions(name: str, net: learning.Rbfn, arm: ArmKinematics) -> tuple[Callable, Callable]:
+    """(forward, jacobian) of one ITGA variant: '~' marks the learned one."""
+    if name not in VARIANTS:
+        raise ValueError(f"unknown ITGA variant '{name}'; one of {VARIANTS}")
+    forward = net if name.startswith("f~") else arm
+    jacobian = net if name.endswith("J~") else arm.jacobian
+    return forward, jacobian
+
+
+def visible_targets(
+    arm: ArmKinematics, rig: vision.StereoRig, count: int, rng: np.random.Generator
+) -> tuple[np.ndarray, np.ndarray]:
+    """``count`` reachable targets [mm]: the ball at random postures in the joint ranges, kept when both
+    cameras would see it (so they lie where babbling could learn). Returns (targets, postures [deg])."""
+    targets, postures = [], []
+    for _ in range(1000 * count):
+        theta = arm.random_posture_deg(rng)
+        x = arm(theta)
+        if vision.perceive_point(rig, x, vision.AnalyticOptions(quantise=False)).visible:
+            targets.append(x)
+            postures.append(theta)
+            if len(targets) == count:
+                return np.array(targets), np.array(postures)
+    raise RuntimeError(f"found only {len(targets)} visible targets of {count}")
+
+
+def reach(
+    net: learning.Rbfn,
+    arm: ArmKinematics,
+    target: np.ndarray,
+    variant: str = "f~J~",
+    step_size: float = 10.0,
+    feedback: Callable | None = None,
+    tolerance: float = 0.0,
+    max_steps: int = 300,
+) -> control.ReachResult:
+    """One ITGA reach from the mid-range posture (joint limits clamped)."""
+    forward, jacobian = variant_functions(variant, net, arm)
+    return control.itga(
+        forward,
+        jacobian,
+        arm.mid_range_deg,
+        target,
+        step_size=step_size,
+        max_steps=max_steps,
+        feedback=feedback,
+        joint_limits=arm.limits_deg,
+        tolerance=tolerance,
+    )
+
+
+def analytic_feedback(arm: ArmKinematics, rig: vision.StereoRig) -> Callable[[np.ndarray], np.ndarray | None]:
+    """Visual feedback (Eq. 4.13): the hand at θ as the stereo cameras would perceive it, or None."""
+
+    def perceived(theta: np.ndarray) -> np.ndarray | None:
+        o = vision.perceive_point(rig, arm(theta))
+        return np.asarray(o.estimate.position_mm) if o.visible else None
+
+    return perceived
+
+
+def final_errors(arm: ArmKinematics, results: list[control.ReachResult], targets: np.ndarray) -> np.ndarray:
+    """Where the true arm ends against each target [mm]."""
+    return np.array([np.linalg.norm(arm(r.theta) - t) for r, t in zip(results, targets, strict=True)])
+
+
+def protocol_4_3(
+    net: learning.Rbfn,
+    arm: ArmKinematics,
+    target: np.ndarray,
+    fine_rig: vision.StereoRig,
+    switch_mm: float = 50.0,
+    coarse_step: float = 10.0,
+    fine_step: float = 5.0,
+    tolerance: float = 0.0,
+) -> tuple[control.ReachResult, control.ReachResult]:
+    """§4.3: blind 10 mm steps until the predicted distance is below 50 mm, then 5 mm steps with the hand
+    perceived at 640×480 whenever visible. Returns the (coarse, fine) phases."""
+    coarse = reach(net, arm, target, "f~J~", coarse_step)
+    path = np.asarray(coarse.path) if len(coarse.path) else arm.mid_range_deg[None]
+    predicted = np.linalg.norm(net.predict(path) - target, axis=1)
+    near = np.flatnonzero(predicted < switch_mm)
+    theta_switch = path[near[0]] if near.size else np.asarray(coarse.theta)
+    fine = control.itga(
+        net,
+        net,
+        theta_switch,
+        target,
+        step_size=fine_step,
+        max_steps=300,
+        feedback=analytic_feedback(arm, fine_rig),
+        joint_limits=arm.limits_deg,
+        tolerance=tolerance,
+    )
+    return coarse, fine
+
+
+def path_curvature(path_mm: np.ndarray) -> float:
+    """Largest distance of a path from its start-to-end chord, over the chord's length (0: straight)."""
+    path = np.asarray(path_mm, dtype=float)
+    if len(path) < 3:
+        return 0.0
+    chord = path[-1] - path[0]
+    length = np.linalg.norm(chord)
+    if length < 1e-9:
+        return 0.0
+    offsets = path - path[0]
+    along = offsets @ chord / length
+    deviation = np.linalg.norm(offsets - np.outer(along, chord / length), axis=1)
+    return float(deviation.max() / length)
+
+
+def pointing_targets(arm: ArmKinematics, count: int, rng: np.random.Generator) -> np.ndarray:
+    """Out-of-reach targets [mm]: 400–700 mm from the shoulder, in front of the robot, within the cameras'
+    cone (objects across a table, as in Ch. 6)."""
+    shoulder = arm.shoulder_mm()
+    targets = []
+    while len(targets) < count:
+        direction = rng.normal(size=3)
+        direction /= np.linalg.norm(direction)
+        target = shoulder + rng.uniform(400.0, 700.0) * direction
+        if target[2] > 150.0 and abs(target[0]) < 0.6 * target[2] and abs(target[1]) < 0.45 * target[2]:
+            targets.append(target)
+    return np.array(targets)
+
+
+def point_at(
+    net: learning.Rbfn, arm: ArmKinematics, target: np.ndarray, step_size: float = 10.0, **options
+) -> control.ReachResult:
+    """§5.2: ITGA(f̃,J̃) that, once κ(J̃) passes the threshold, drives the two shoulder joints alone (J' is
+    3×2 as in the thesis): the elbow and — on Nico's six-joint arm — the wrist columns are dropped."""
+    return control.point(
+        net,
+        net,
+        arm.mid_range_deg,
+        target,
+        step_size=step_size,
+        max_steps=400,
+        joint_limits=arm.limits_deg,
+        elbow_columns=NON_SHOULDER_COLUMNS,
+        **options,
+    )
+
+
+def pointing_angle_deg(arm: ArmKinematics, theta_deg: np.ndarray, target: np.ndarray) -> float:
+    """Angle between the true arm line (shoulder -> hand ball) and the shoulder -> target line [deg]."""
+    return float(control.pointing_angle(arm.shoulder_mm(), arm(theta_deg), target))

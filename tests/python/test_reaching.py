@@ -1,0 +1,92 @@
+"""Reaching and pointing on the simulated Nico (issue 6): ITGA on a forward model learned from babbling,
+scored by the exact kinematics; pointing ends on the shoulder-target line."""
+
+import numpy as np
+import pytest
+from nico import reach_experiment, reaching, vision
+from nico.babbling import BabbleConfig, babble
+from nico.kinematics import ArmKinematics
+
+
+@pytest.fixture(scope="module")
+def setup():
+    data = babble(BabbleConfig(samples=300, perception="analytic", seed=7))
+    model = reaching.train_forward_model(data.theta_deg, data.x_mm)
+    arm = ArmKinematics()
+    rig = vision.peripheral_rig_from_model(320, 240)
+    targets, postures = reaching.visible_targets(arm, rig, 15, np.random.default_rng(1))
+    return data, model, arm, rig, targets, postures
+
+
+def test_the_knee_picks_a_margin_and_about_a_hundred_units(setup):
+    _, model, *_ = setup
+    assert 0.5 < model.margin_mm < 8.0
+    assert 40 <= model.net.num_centers <= 200
+    assert model.net.training_curve[-1] <= model.margin_mm
+
+
+def test_targets_are_reachable_postures_seen_by_both_cameras(setup):
+    *_, arm, rig, targets, postures = setup
+    assert np.allclose([arm(p) for p in postures], targets)
+    assert all(vision.perceive_point(rig, t).visible for t in targets)
+
+
+def test_exact_small_steps_reach_and_the_learned_model_gets_close(setup):
+    _, model, arm, _, targets, _ = setup
+    exact = [reaching.reach(model.net, arm, t, "fJ", 2.0) for t in targets]
+    assert np.median(reaching.final_errors(arm, exact, targets)) < 0.5
+    learned = [reaching.reach(model.net, arm, t, "f~J~", 10.0) for t in targets]
+    errors = reaching.final_errors(arm, learned, targets)
+    assert np.median(errors) < 8.0
+    # The blind reach stops where the model predicts the target, not where the arm is.
+    assert np.median([r.distance for r in learned]) < 10.0
+
+
+def test_visual_feedback_beats_the_blind_reach(setup):
+    _, model, arm, _, targets, _ = setup
+    fine_rig = vision.peripheral_rig_from_model(640, 480)
+    blind = reaching.final_errors(arm, [reaching.reach(model.net, arm, t) for t in targets], targets)
+    fine = [reaching.protocol_4_3(model.net, arm, t, fine_rig)[1] for t in targets]
+    assert np.median(reaching.final_errors(arm, fine, targets)) < np.median(blind)
+    assert np.mean([np.mean(r.perceived) for r in fine if r.steps]) > 0.5
+
+
+def test_pointing_ends_near_the_shoulder_target_line(setup):
+    _, model, arm, *_ = setup
+    far = reaching.pointing_targets(arm, 5, np.random.default_rng(2))
+    shoulder = arm.shoulder_mm()
+    assert np.all(np.linalg.norm(far - shoulder, axis=1) >= 400.0)
+    for target in far:
+        result = reaching.point_at(model.net, arm, target)
+        assert result.truncated.any()  # it switched to the shoulder-only Jacobian
+        assert reaching.pointing_angle_deg(arm, result.theta, target) < 6.0
+
+
+def test_path_curvature():
+    line = np.outer(np.linspace(0, 1, 11), [10.0, 0.0, 0.0])
+    assert reaching.path_curvature(line) == pytest.approx(0.0, abs=1e-12)
+    arc = np.column_stack(
+        [np.cos(np.linspace(0, np.pi, 21)), np.sin(np.linspace(0, np.pi, 21)), np.zeros(21)]
+    )
+    assert reaching.path_curvature(arc) == pytest.approx(0.5, abs=1e-3)
+
+
+def test_unknown_variant_is_refused(setup):
+    _, model, arm, *_ = setup
+    with pytest.raises(ValueError, match="variant"):
+        reaching.variant_functions("fJJ", model.net, arm)
+
+
+@pytest.mark.slow
+def test_issue_6_numbers_on_rendered_babbling(tmp_path):
+    """The thesis-protocol run: 400 rendered samples at 320x240, spread 130, knee margin, 100 targets."""
+    data = babble(BabbleConfig(samples=400, perception="rendered", seed=0))
+    neck = babble(BabbleConfig(samples=400, perception="rendered", neck=True, seed=5))
+    result = reach_experiment.run(data, reach_experiment.ReachConfig(), neck_dataset=neck)
+    m = result["metrics"]
+    assert m["blind_mean_error_mm"] <= 5.0
+    assert m["pointing_max_angle_deg"] <= 3.0
+    assert m["neck_blind_mean_error_mm"] <= 20.0
+    assert m["neck_feedback_curvature"] > 0.0
+    files = reach_experiment.write(result, reach_experiment.ReachConfig(), data.config, tmp_path)
+    assert all(p.exists() for p in files.values())
