@@ -9,11 +9,10 @@ export PATH := $(CURDIR)/$(VENV)/bin:$(PATH)
 setup:
 	bash scripts/setup.sh
 
-## main job: until `nico develop` exists, the stages that work: install check, encoder and camera calibration
+## main job: the install check, then the whole development on the simulated robot, with its report
 develop: setup
 	nico check
-	nico calibrate
-	nico calibrate-cameras
+	nico develop
 
 ## the whole test suite: ctest (GoogleTest) then pytest; each prints its counts
 test: setup

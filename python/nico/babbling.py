@@ -23,6 +23,7 @@ import numpy as np
 from nico import vision
 from nico._core import GyroIntegrator, sim
 from nico.kinematics import ARM_JOINTS, EYE_CAMERA, HAND_SITE, NECK_JOINTS, eye_from_world, to_eye_mm
+from nico.paths import scene_path
 from nico.robot import Robot
 
 DATASET_FORMAT = "nico-babble"
@@ -45,7 +46,9 @@ class BabbleConfig:
     #: Neck postures are uniform within ± this share of each neck joint's range about the start posture.
     neck_range: float = 0.1
     scene: str = "reach"
-    keyframe: str = "babble"  #: power-on posture; the head looks at the arm's workspace
+    #: Posture babbling starts from (after calibrating at power-on's "home"): the head looks at the arm's
+    #: workspace, the left arm hangs out of view.
+    keyframe: str = "babble"
     max_attempts: int = 0  #: postures tried before giving up (0: 20 per sample)
     settle_ticks: int = 40  #: ticks a move may take before θ is read anyway
     settle_deg: float = 0.05  #: the move is over when no joint changes by more than this in one tick
@@ -164,27 +167,25 @@ def rotation_vector(r: np.ndarray) -> np.ndarray:
 
 
 class Babbler:
-    """Runs babbling on a simulated robot: calibrates the encoders, then samples postures."""
+    """Runs babbling on a simulated robot (``simulated_robot(config)`` unless given one), calibrating its
+    encoders first if they are not yet, then samples postures."""
 
-    def __init__(self, config: BabbleConfig):
+    def __init__(self, config: BabbleConfig, robot: Robot | None = None):
         config.validate()
         self.config = config
         self.rng = np.random.default_rng(config.seed)
-        self.robot = Robot.simulated(
-            config.scene, seed=config.seed, keyframe=config.keyframe, gyro=_gyro_options(config.gyro_noise)
-        )
-        self.robot.calibrate()
+        self.robot = robot or simulated_robot(config)
+        if self.robot.sim is None:
+            raise ValueError("babbling needs a simulated robot (its cameras are rendered)")
+        if not self.robot.calibrated:
+            self.robot.calibrate()
         self.world = self.robot.sim.world
+        self._go_to_keyframe(config.keyframe)
         self.rig = (
-            vision.load_stereo_yaml(config.camera_yaml)
+            vision.load_stereo_yaml(config.camera_yaml).scaled_to(config.width, config.height)
             if config.camera_yaml
             else vision.peripheral_rig_from_model(config.width, config.height)
         )
-        if (self.rig.left.width, self.rig.left.height) != (config.width, config.height):
-            raise ValueError(
-                f"{config.camera_yaml}: calibrated for {self.rig.left.width}x{self.rig.left.height}, "
-                f"babbling at {config.width}x{config.height}"
-            )
         self.renderer = sim.CameraRenderer(self.world) if config.perception == "rendered" else None
         self.pipeline = (
             vision.ball_pipeline(self.rig, min_area_fraction=config.min_area_fraction)
@@ -198,6 +199,26 @@ class Babbler:
         world_from_imu = quaternion_matrix(self.robot.sim.truth.body_pose("head").quaternion)
         self.eye_in_imu = world_from_imu.T @ self.start_eye_from_world[:3, :3].T / 1000.0
         self.ranges = {j.name: (j.range_min, j.range_max) for j in self.world.joints}
+
+    def _go_to_keyframe(self, name: str) -> None:
+        """Servo every joint to the model keyframe's posture and wait for it to settle."""
+        model = sim.World(str(scene_path(self.config.scene)))
+        model.reset_to_keyframe(name)
+        self.robot.command_positions(dict(zip(model.joint_names, model.joint_positions, strict=True)))
+        self._settle()
+
+    def _settle(self, on_tick: Callable[[], None] | None = None) -> None:
+        """Tick until no joint's encoder changes by more than settle_deg in one tick (or settle_ticks)."""
+        previous = self.robot.joint_positions()
+        for tick in range(self.config.settle_ticks):
+            self.robot.tick()
+            if on_tick:
+                on_tick()
+            q = self.robot.joint_positions()
+            change = np.degrees(np.abs(q - previous)).max()
+            previous = q
+            if tick > 0 and change <= self.config.settle_deg:
+                return
 
     def _measured(self, joints: Sequence[str]) -> np.ndarray:
         q = self.robot.joint_positions()
@@ -219,17 +240,13 @@ class Babbler:
         neck = {n: posture[n] for n in NECK_JOINTS if n in posture}
         if neck:
             self.robot.command_positions(neck, max_velocity=self.config.neck_speed)
-        previous = self.robot.joint_positions()
-        for tick in range(self.config.settle_ticks):
-            self.robot.tick()
-            q = self.robot.joint_positions()
-            change = np.degrees(np.abs(q - previous))
+
+        def integrate_gyro() -> None:
             sample = self.robot.sim.gyro.read()
             # The robot knows when it moves its neck: integrate from the command until the move settles.
             self.gyro.update(sample.utime, np.asarray(sample.angular_velocity), integrate=bool(neck))
-            previous = q
-            if tick > 0 and change.max() <= self.config.settle_deg:
-                return
+
+        self._settle(integrate_gyro)
 
     def _perceive(self, truth_mm: np.ndarray) -> np.ndarray | None:
         if self.renderer is None:
@@ -307,6 +324,13 @@ class Babbler:
                 "ticks": self.robot.sim.ticks,
             },
         )
+
+
+def simulated_robot(config: BabbleConfig) -> Robot:
+    """A freshly powered-on simulated robot at the home posture (not yet calibrated)."""
+    return Robot.simulated(
+        config.scene, seed=config.seed, keyframe="home", gyro=_gyro_options(config.gyro_noise)
+    )
 
 
 def _gyro_options(noise: float) -> sim.GyroOptions:

@@ -263,8 +263,9 @@ def calibrate_cameras(
         emit_json({**cc.plain_metrics(metrics), "output": str(folder)})
 
 
-from nico import cli_reaching  # noqa: E402,F401  (registers babble and reach on app)
+from nico import cli_develop, cli_reaching  # noqa: E402,F401  (they register their commands on app)
 
 
 def main() -> None:
     app()
+

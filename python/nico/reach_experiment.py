@@ -48,24 +48,15 @@ def _summary(errors: np.ndarray) -> dict:
     }
 
 
-def run(
-    dataset: BabbleDataset,
-    config: ReachConfig,
-    neck_dataset: BabbleDataset | None = None,
-    progress: Callable[[str], None] | None = None,
-) -> dict:
-    """All tests on ``dataset`` (head fixed); the neck tests too when ``neck_dataset`` is given."""
-    say = progress or (lambda _: None)
-    start = time.perf_counter()
-    width = int(dataset.config["width"])
+def reach_tests(
+    model: reaching.ForwardModel, width: int, config: ReachConfig, say: Callable[[str], None] = lambda _: None
+) -> tuple[dict, dict]:
+    """Fig. 4.8 (the four variants), Fig. 4.10 (small steps) and the §4.3 protocol on reachable targets seen
+    at the babbling resolution. Returns (tests, the first ten Cartesian paths per variant)."""
+    arm = ArmKinematics()
     rig = vision.peripheral_rig_from_model(width, width * 3 // 4)
     fine_rig = vision.peripheral_rig_from_model(config.feedback_width, config.feedback_width * 3 // 4)
-    arm = ArmKinematics()
-    say("training the forward model (knee margin)")
-    model = reaching.train_forward_model(dataset.theta_deg, dataset.x_mm, config.spread)
-    rng = np.random.default_rng(config.seed)
-    targets, _ = reaching.visible_targets(arm, rig, config.targets, rng)
-
+    targets, _ = reaching.visible_targets(arm, rig, config.targets, np.random.default_rng(config.seed))
     tests: dict[str, dict] = {}
     paths: dict[str, list] = {}
     for variant in reaching.VARIANTS:
@@ -89,8 +80,14 @@ def run(
         **_summary(reaching.final_errors(arm, fine, targets)),
         "feedback_steps_fraction": float(np.mean([np.mean(r.perceived) if r.steps else 0.0 for r in fine])),
     }
-    say("pointing at out-of-reach targets")
-    far = reaching.pointing_targets(arm, config.pointing_targets, rng)
+    return tests, paths
+
+
+def pointing_tests(model: reaching.ForwardModel, config: ReachConfig) -> dict:
+    """§5.2: the final angle to the shoulder-target line at out-of-reach targets, blind and with feedback."""
+    arm = ArmKinematics()
+    fine_rig = vision.peripheral_rig_from_model(config.feedback_width, config.feedback_width * 3 // 4)
+    far = reaching.pointing_targets(arm, config.pointing_targets, np.random.default_rng(config.seed + 1))
     pointing = {}
     for name, feedback in (("blind", None), ("feedback", reaching.analytic_feedback(arm, fine_rig))):
         angles = [
@@ -102,28 +99,34 @@ def run(
             "max_deg": float(np.max(angles)),
             "fraction_within_3deg": float(np.mean(np.array(angles) <= 3.0)),
         }
-    tests["pointing"] = pointing
+    return pointing
 
+
+def run(
+    dataset: BabbleDataset,
+    config: ReachConfig,
+    neck_dataset: BabbleDataset | None = None,
+    progress: Callable[[str], None] | None = None,
+) -> dict:
+    """All tests on ``dataset`` (head fixed); the neck tests too when ``neck_dataset`` is given."""
+    say = progress or (lambda _: None)
+    start = time.perf_counter()
+    width = int(dataset.config["width"])
+    say("training the forward model (knee margin)")
+    model = reaching.train_forward_model(dataset.theta_deg, dataset.x_mm, config.spread)
+    tests, paths = reach_tests(model, width, config, say)
+    say("pointing at out-of-reach targets")
+    tests["pointing"] = pointing_tests(model, config)
     neck = None
     if neck_dataset is not None:
         say("neck-babbled model")
-        neck = _neck_tests(neck_dataset, arm, rig, config, rng)
+        rig = vision.peripheral_rig_from_model(width, width * 3 // 4)
+        neck = _neck_tests(neck_dataset, ArmKinematics(), rig, config, np.random.default_rng(config.seed + 2))
         tests["neck"] = neck["metrics"]
 
-    blind = tests[f"f~J~_step{config.step_size:g}"]
     metrics = {
-        "samples": len(dataset),
-        "hidden_units": model.net.num_centers,
-        "margin_mm": model.margin_mm,
-        "spread": config.spread,
-        "training_rmse_mm": float(model.net.training_curve[-1]),
-        "perception_mean_error_mm": float(dataset.perception_error_mm.mean()),
-        "blind_mean_error_mm": blind["mean_mm"],
-        "blind_fraction_below_5mm": blind["fraction_below_5mm"],
-        "fJ_step2_mean_error_mm": tests[f"fJ~_step{config.small_step:g}"]["mean_mm"],
-        "feedback_640_mean_error_mm": tests["protocol_4_3_feedback"]["mean_mm"],
-        "pointing_max_angle_deg": pointing["blind"]["max_deg"],
-        "pointing_feedback_max_angle_deg": pointing["feedback"]["max_deg"],
+        **model_metrics(model, dataset),
+        **headline_metrics(tests, config),
         "tests": tests,
         "wall_s": time.perf_counter() - start,
     }
@@ -131,6 +134,32 @@ def run(
         metrics["neck_blind_mean_error_mm"] = neck["metrics"]["blind"]["mean_mm"]
         metrics["neck_feedback_curvature"] = neck["metrics"]["feedback_curvature_median"]
     return {"metrics": metrics, "model": model, "paths": paths, "neck": neck}
+
+
+def model_metrics(model: reaching.ForwardModel, dataset: BabbleDataset) -> dict:
+    return {
+        "samples": len(dataset),
+        "hidden_units": model.net.num_centers,
+        "margin_mm": model.margin_mm,
+        "spread": model.spread,
+        "training_rmse_mm": float(model.net.training_curve[-1]),
+        "perception_mean_error_mm": float(dataset.perception_error_mm.mean()),
+    }
+
+
+def headline_metrics(tests: dict, config: ReachConfig) -> dict:
+    """The issue's named numbers from the tests that ran."""
+    out = {}
+    blind = tests.get(f"f~J~_step{config.step_size:g}")
+    if blind:
+        out["blind_mean_error_mm"] = blind["mean_mm"]
+        out["blind_fraction_below_5mm"] = blind["fraction_below_5mm"]
+        out["fJ_step2_mean_error_mm"] = tests[f"fJ~_step{config.small_step:g}"]["mean_mm"]
+        out["feedback_640_mean_error_mm"] = tests["protocol_4_3_feedback"]["mean_mm"]
+    if "pointing" in tests:
+        out["pointing_max_angle_deg"] = tests["pointing"]["blind"]["max_deg"]
+        out["pointing_feedback_max_angle_deg"] = tests["pointing"]["feedback"]["max_deg"]
+    return out
 
 
 def _neck_tests(
@@ -201,14 +230,18 @@ def write(result: dict, config: ReachConfig, dataset_config: dict, folder: Path)
     return files
 
 
-def _figures(result: dict, folder: Path) -> dict[str, Path]:
+def _pyplot():
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    out = {}
-    model = result["model"]
+    return plt
+
+
+def knee_figure(model: reaching.ForwardModel, path: Path) -> Path:
+    """Hidden-layer size versus margin with the two fitted lines and the chosen knee (Fig. 4.5/4.6)."""
+    plt = _pyplot()
     knee = model.knee
     margins = reaching.DEFAULT_MARGINS_MM
     sizes = model.net.sizes_for_margins(margins)
@@ -222,11 +255,14 @@ def _figures(result: dict, folder: Path) -> dict[str, Path]:
     ax.set(xlabel="margin [mm]", ylabel="hidden units", title="Knee heuristic (Fig. 4.5/4.6)")
     ax.legend()
     fig.tight_layout()
-    out["fig_knee"] = folder / "knee.png"
-    fig.savefig(out["fig_knee"], dpi=110)
+    fig.savefig(path, dpi=110)
     plt.close(fig)
+    return path
 
-    tests = result["metrics"]["tests"]
+
+def errors_figure(tests: dict, path: Path) -> Path:
+    """Mean and median final error of each reaching test."""
+    plt = _pyplot()
     fig, ax = plt.subplots(figsize=(6, 3.5))
     names = [k for k in tests if k.startswith(("f~", "fJ", "protocol"))]
     ax.bar(range(len(names)), [tests[n]["mean_mm"] for n in names], label="mean")
@@ -237,21 +273,31 @@ def _figures(result: dict, folder: Path) -> dict[str, Path]:
     ax.set_yscale("log")
     ax.legend(fontsize=8)
     fig.tight_layout()
-    out["fig_errors"] = folder / "reach_errors.png"
-    fig.savefig(out["fig_errors"], dpi=110)
+    fig.savefig(path, dpi=110)
     plt.close(fig)
+    return path
 
+
+def neck_figure(neck: dict, path: Path) -> Path:
+    """Hand paths of the neck-babbled model seen from above: blind and with visual feedback (Fig. 5.4)."""
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(5, 4))
+    for blind, guided in zip(neck["blind_paths"], neck["paths"], strict=True):
+        ax.plot(blind[:, 0], blind[:, 2], color="0.6", lw=1)
+        ax.plot(guided[:, 0], guided[:, 2], color="C0", lw=1)
+    ax.set(xlabel="x [mm]", ylabel="z [mm]", title="Neck-babbled model: blind (grey), feedback (Fig. 5.4)")
+    ax.set_aspect("equal")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def _figures(result: dict, folder: Path) -> dict[str, Path]:
+    out = {
+        "fig_knee": knee_figure(result["model"], folder / "knee.png"),
+        "fig_errors": errors_figure(result["metrics"]["tests"], folder / "reach_errors.png"),
+    }
     if result["neck"] is not None:
-        fig, ax = plt.subplots(figsize=(5, 4))
-        for blind, guided in zip(result["neck"]["blind_paths"], result["neck"]["paths"], strict=True):
-            ax.plot(blind[:, 0], blind[:, 2], color="0.6", lw=1)
-            ax.plot(guided[:, 0], guided[:, 2], color="C0", lw=1)
-        ax.set(
-            xlabel="x [mm]", ylabel="z [mm]", title="Neck-babbled model: blind (grey), feedback (Fig. 5.4)"
-        )
-        ax.set_aspect("equal")
-        fig.tight_layout()
-        out["fig_neck_paths"] = folder / "neck_paths.png"
-        fig.savefig(out["fig_neck_paths"], dpi=110)
-        plt.close(fig)
+        out["fig_neck_paths"] = neck_figure(result["neck"], folder / "neck_paths.png")
     return out

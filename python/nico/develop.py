@@ -1,0 +1,204 @@
+"""`nico develop`: the whole development on the simulated Nico, stage by stage (issue 8).
+
+calibrate (encoders) -> cameras (chessboard calibration) -> babble -> train (knee margin) -> reach -> point
+-> joint_attention. Each stage writes ``<out>/<stage>/metrics.json`` (and its artifacts) when it ends, so a
+later run can resume with ``--from STAGE`` and an interrupted run leaves the finished stages usable.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+from nico import calibration as calib
+from nico import camera_calibration as cc
+from nico import reach_experiment, reaching
+from nico.babbling import BabbleConfig, BabbleDataset, Babbler, simulated_robot
+from nico.learning import Rbfn
+
+STAGES = ("calibrate", "cameras", "babble", "train", "reach", "point", "joint_attention")
+
+
+@dataclasses.dataclass
+class DevelopConfig:
+    seed: int = 0
+    quick: bool = False  #: fewer samples, views and targets: a smoke run of every stage
+    samples: int = 400
+    camera_views: int = 25
+    stereo_views: int = 15
+    targets: int = 100
+    pointing_targets: int = 20
+
+    def effective(self) -> DevelopConfig:
+        if not self.quick:
+            return self
+        return dataclasses.replace(
+            self, samples=150, camera_views=8, stereo_views=5, targets=25, pointing_targets=8, quick=False
+        )
+
+
+class StageNotReady(RuntimeError):
+    """--from a stage whose predecessors have not written their results in that folder."""
+
+
+class Development:
+    def __init__(
+        self, config: DevelopConfig, folder: Path, on_stage: Callable[[str, str], None] | None = None
+    ):
+        self.requested = config
+        self.config = config.effective()
+        self.folder = folder
+        self.say = on_stage or (lambda stage, text: None)
+        self.robot = None
+        self.results: dict[str, dict] = {}
+        self.model: reaching.ForwardModel | None = None
+
+    def stage_dir(self, stage: str) -> Path:
+        path = self.folder / stage
+        path.mkdir(parents=True, exist_ok=True)
+        return path
+
+    def _load(self, stage: str) -> dict:
+        path = self.folder / stage / "metrics.json"
+        if not path.is_file():
+            raise StageNotReady(
+                f"stage '{stage}' has no results in {self.folder} (run the earlier stages first)"
+            )
+        return json.loads(path.read_text())
+
+    def run(self, start: str = "calibrate") -> dict:
+        if start not in STAGES:
+            raise ValueError(f"unknown stage '{start}'; one of {', '.join(STAGES)}")
+        self.folder.mkdir(parents=True, exist_ok=True)
+        (self.folder / "config.json").write_text(
+            json.dumps(
+                {"requested": dataclasses.asdict(self.requested), "used": dataclasses.asdict(self.config)},
+                indent=2,
+            )
+            + "\n"
+        )
+        begin = STAGES.index(start)
+        for stage in STAGES[:begin]:
+            self.results[stage] = {**self._load(stage), "resumed": True}
+        for stage in STAGES[begin:]:
+            t0 = time.perf_counter()
+            metrics = getattr(self, f"_{stage}")()
+            metrics["wall_s"] = time.perf_counter() - t0
+            (self.stage_dir(stage) / "metrics.json").write_text(
+                json.dumps(metrics, indent=2, sort_keys=True) + "\n"
+            )
+            self.results[stage] = metrics
+        return self.results
+
+    # ---- stages -------------------------------------------------------------------------------------
+    def _babble_config(self) -> BabbleConfig:
+        camera_yaml = self.folder / "cameras" / "stereo.yaml"
+        return BabbleConfig(
+            samples=self.config.samples,
+            seed=self.config.seed,
+            camera_yaml=str(camera_yaml) if camera_yaml.is_file() else None,
+        )
+
+    def _power_on(self):
+        if self.robot is None:
+            self.robot = simulated_robot(self._babble_config())
+        return self.robot
+
+    def _calibrate(self) -> dict:
+        self.say("calibrate", "seeking each joint's limiter")
+        robot = self._power_on()
+        result = robot.calibrate()
+        errors = calib.angle_errors_counts(robot.sim, result.joints)
+        return {
+            "ticks": result.ticks,
+            "sim_s": robot.sim.time,
+            "joints": len(errors),
+            "max_angle_error_counts": float(max(abs(e) for e in errors.values())),
+        }
+
+    def _cameras(self) -> dict:
+        c = self.config
+        config = cc.CalibrationConfig(views=c.camera_views, stereo_views=c.stereo_views, seed=c.seed)
+        total = c.camera_views * len(config.cameras) + c.stereo_views
+        done = [0]
+
+        def on_view():
+            done[0] += 1
+            self.say("cameras", f"chessboard view {done[0]}/{total}")
+
+        metrics = cc.calibrate(config, on_view=on_view)
+        cc.write_results(metrics, self.stage_dir("cameras"))
+        plain = cc.plain_metrics(metrics)
+        return {k: plain[k] for k in ("reprojection_px", "k1_rel_error", "k2_rel_error")} | {"views": total}
+
+    def _babble(self) -> dict:
+        robot = self._power_on()
+        if not robot.calibrated:
+            self.say("babble", "powered on again: calibrating the encoders")
+            robot.calibrate()
+        sim_before = robot.sim.time
+        config = self._babble_config()
+        dataset = Babbler(config, robot).run(
+            lambda kept, attempts: self.say("babble", f"{kept}/{config.samples} samples, {attempts} postures")
+        )
+        dataset.save(self.stage_dir("babble") / "dataset.npz")
+        return {
+            "samples": len(dataset),
+            "attempts": dataset.stats["attempts"],
+            "visible_fraction": dataset.stats["visible_fraction"],
+            "sim_s": robot.sim.time - sim_before,
+            "perception_mean_error_mm": float(dataset.perception_error_mm.mean()),
+            "camera_calibration_used": config.camera_yaml is not None,
+        }
+
+    def _dataset(self) -> BabbleDataset:
+        return BabbleDataset.load(self.folder / "babble" / "dataset.npz")
+
+    def _train(self) -> dict:
+        self.say("train", "OLS with the knee-heuristic margin")
+        dataset = self._dataset()
+        model = reaching.train_forward_model(dataset.theta_deg, dataset.x_mm)
+        folder = self.stage_dir("train")
+        model.net.save(str(folder / "forward_model.rbfn"))
+        reach_experiment.knee_figure(model, folder / "knee.png")
+        self.model = model
+        return reach_experiment.model_metrics(model, dataset)
+
+    def _forward_model(self) -> reaching.ForwardModel:
+        if self.model is None:
+            metrics = self.results["train"]
+            net = Rbfn.load(str(self.folder / "train" / "forward_model.rbfn"))
+            self.model = reaching.ForwardModel(
+                net=net, margin_mm=metrics["margin_mm"], knee=None, spread=metrics["spread"]
+            )
+        return self.model
+
+    def _reach_config(self) -> reach_experiment.ReachConfig:
+        return reach_experiment.ReachConfig(
+            targets=self.config.targets,
+            pointing_targets=self.config.pointing_targets,
+            seed=self.config.seed + 100,
+        )
+
+    def _reach(self) -> dict:
+        config = self._reach_config()
+        tests, _ = reach_experiment.reach_tests(
+            self._forward_model(),
+            int(self._dataset().config["width"]),
+            config,
+            lambda s: self.say("reach", s),
+        )
+        reach_experiment.errors_figure(tests, self.stage_dir("reach") / "reach_errors.png")
+        return {**reach_experiment.headline_metrics(tests, config), "targets": config.targets, "tests": tests}
+
+    def _point(self) -> dict:
+        self.say("point", "pointing at out-of-reach targets")
+        config = self._reach_config()
+        pointing = reach_experiment.pointing_tests(self._forward_model(), config)
+        return {**reach_experiment.headline_metrics({"pointing": pointing}, config), "tests": pointing}
+
+    def _joint_attention(self) -> dict:
+        return {"status": "not implemented yet (issue 7): no caregiver model or head-pose learner exists"}

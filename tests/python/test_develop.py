@@ -1,0 +1,71 @@
+"""`nico develop --quick` end to end: every stage writes its results, the report shows their numbers, a
+run resumes from a later stage."""
+
+import json
+import re
+import subprocess
+import sys
+
+import pytest
+
+
+def nico(*args, cwd):
+    command = [sys.executable, "-c", "from nico.cli import main; main()", *args]
+    return subprocess.run(command, capture_output=True, text=True, cwd=cwd)
+
+
+@pytest.fixture(scope="module")
+def run(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("develop")
+    out = nico("develop", "--quick", "--out", str(folder / "run"), "--json", cwd=folder)
+    assert out.returncode == 0, out.stderr[-2000:]
+    return folder / "run", json.loads(out.stdout.strip().splitlines()[-1])
+
+
+def test_every_stage_writes_its_metrics(run):
+    folder, metrics = run
+    for stage in ("calibrate", "cameras", "babble", "train", "reach", "point", "joint_attention"):
+        saved = json.loads((folder / stage / "metrics.json").read_text())
+        assert saved == metrics["stages"][stage]
+    assert (folder / "cameras" / "stereo.yaml").is_file()
+    assert (folder / "train" / "forward_model.rbfn").is_file()
+    assert metrics["samples_total"] == 150
+    assert metrics["wall_s"] > 0 and metrics["sim_s"] > 100.0
+    assert metrics["stages"]["babble"]["camera_calibration_used"]
+    assert metrics["stages"]["calibrate"]["max_angle_error_counts"] < 2.0
+    assert metrics["stages"]["reach"]["blind_mean_error_mm"] < 15.0
+
+
+def test_the_report_shows_the_metrics_files_numbers(run):
+    folder, metrics = run
+    page = (folder / "report.html").read_text()
+    assert "<script" not in page and "http" not in page  # self-contained, offline
+    shown = re.findall(r"<td class='ours'>([^<]+)</td>", page)
+    reach = metrics["stages"]["reach"]
+    assert f"{reach['blind_mean_error_mm']:.3g}" in shown
+    assert f"{metrics['stages']['train']['hidden_units']}" in shown
+    assert f"id='samples_total'>{metrics['samples_total']}<" in page
+    for figure in re.findall(r"data-file='([^']+)'", page):
+        assert (folder / figure).is_file()
+    assert "data:image/png;base64," in page
+    assert (folder / "report.md").read_text().count("|") > 10
+
+
+def test_resume_from_a_later_stage_reuses_the_earlier_results(run, tmp_path):
+    folder, metrics = run
+    out = nico("develop", "--quick", "--out", str(folder), "--from", "point", "--json", cwd=tmp_path)
+    assert out.returncode == 0, out.stderr[-2000:]
+    resumed = json.loads(out.stdout.strip().splitlines()[-1])
+    assert resumed["stages"]["babble"]["resumed"]
+    assert resumed["stages"]["point"] == json.loads((folder / "point" / "metrics.json").read_text())
+    assert resumed["stages"]["point"]["pointing_max_angle_deg"] == pytest.approx(
+        metrics["stages"]["point"]["pointing_max_angle_deg"]
+    )
+
+
+def test_resume_needs_a_finished_earlier_stage(tmp_path):
+    out = nico("develop", "--out", str(tmp_path / "empty"), "--from", "train", cwd=tmp_path)
+    assert out.returncode != 0
+    assert "has no results" in out.stderr
+    out = nico("develop", "--from", "nowhere", cwd=tmp_path)
+    assert out.returncode != 0 and "--from must be one of" in out.stderr
