@@ -15,8 +15,9 @@ from pathlib import Path
 
 from nico import calibration as calib
 from nico import camera_calibration as cc
-from nico import reach_experiment, reaching
+from nico import reach_experiment, reachability, reaching, vision
 from nico.babbling import BabbleConfig, BabbleDataset, Babbler, simulated_robot
+from nico.kinematics import ArmKinematics
 from nico.learning import Rbfn
 
 STAGES = ("calibrate", "cameras", "babble", "train", "reach", "point", "joint_attention")
@@ -198,7 +199,20 @@ class Development:
         self.say("point", "pointing at out-of-reach targets")
         config = self._reach_config()
         pointing = reach_experiment.pointing_tests(self._forward_model(), config)
-        return {**reach_experiment.headline_metrics({"pointing": pointing}, config), "tests": pointing}
+        self.say("point", "learning which targets are within reach")
+        width = int(self._dataset().config["width"])
+        tests = {
+            "pointing": pointing,
+            "reachability": reachability.evaluate(
+                self._forward_model().net,
+                ArmKinematics(),
+                vision.peripheral_rig_from_model(width, width * 3 // 4),
+                train=2 * self.config.targets,
+                test=self.config.targets,
+                seed=config.seed + 3,
+            ),
+        }
+        return {**reach_experiment.headline_metrics(tests, config), "tests": tests}
 
     def _joint_attention(self) -> dict:
         return {"status": "not implemented yet (issue 7): no caregiver model or head-pose learner exists"}

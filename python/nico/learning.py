@@ -43,6 +43,7 @@ __all__ = [
     "RlsUpdater",
     "choose_margin",
     "knee_margin",
+    "knee_of_curve",
     "size_margin_curve",
 ]
 
@@ -80,6 +81,12 @@ def choose_margin(
     Margins the curve never reaches are left out; at least three must remain.
     """
     margins = np.asarray(margins, dtype=float)
-    sizes = size_margin_curve(X, Y, spread, margins, max_centers=max_centers, criterion=criterion)
-    keep = sizes >= 0
-    return knee_margin(margins[keep], sizes[keep].astype(float))
+    return knee_of_curve(
+        margins, size_margin_curve(X, Y, spread, margins, max_centers=max_centers, criterion=criterion)
+    )
+
+
+def knee_of_curve(margins: np.ndarray, sizes: np.ndarray) -> KneeResult:
+    """``knee_margin`` over the margins a size-versus-margin curve reaches (sizes >= 0)."""
+    keep = np.asarray(sizes) >= 0
+    return knee_margin(np.asarray(margins, dtype=float)[keep], np.asarray(sizes)[keep].astype(float))

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from nico import reaching, vision
+from nico import reachability, reaching, vision
 from nico.babbling import BabbleDataset
 from nico.kinematics import ArmKinematics
 
@@ -117,6 +117,13 @@ def run(
     tests, paths = reach_tests(model, width, config, say)
     say("pointing at out-of-reach targets")
     tests["pointing"] = pointing_tests(model, config)
+    say("reachable-or-not classifier")
+    tests["reachability"] = reachability.evaluate(
+        model.net,
+        ArmKinematics(),
+        vision.peripheral_rig_from_model(width, width * 3 // 4),
+        seed=config.seed + 3,
+    )
     neck = None
     if neck_dataset is not None:
         say("neck-babbled model")
@@ -159,6 +166,8 @@ def headline_metrics(tests: dict, config: ReachConfig) -> dict:
     if "pointing" in tests:
         out["pointing_max_angle_deg"] = tests["pointing"]["blind"]["max_deg"]
         out["pointing_feedback_max_angle_deg"] = tests["pointing"]["feedback"]["max_deg"]
+    if "reachability" in tests:
+        out["reachability_accuracy"] = tests["reachability"]["accuracy"]
     return out
 
 
@@ -243,8 +252,8 @@ def knee_figure(model: reaching.ForwardModel, path: Path) -> Path:
     """Hidden-layer size versus margin with the two fitted lines and the chosen knee (Fig. 4.5/4.6)."""
     plt = _pyplot()
     knee = model.knee
-    margins = reaching.DEFAULT_MARGINS_MM
-    sizes = model.net.sizes_for_margins(margins)
+    reached = model.sizes >= 0
+    margins, sizes = model.margins[reached], model.sizes[reached]
     fig, ax = plt.subplots(figsize=(5, 3.5))
     ax.plot(margins, sizes, "o", ms=3, label="OLS hidden units")
     split = margins[knee.split_index]

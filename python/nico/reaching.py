@@ -27,8 +27,10 @@ NON_SHOULDER_COLUMNS = (2, 3, 4, 5)
 class ForwardModel:
     net: learning.Rbfn
     margin_mm: float
-    knee: learning.KneeResult
+    knee: learning.KneeResult | None
     spread: float
+    margins: np.ndarray | None = None  #: the margins tried [mm]
+    sizes: np.ndarray | None = None  #: hidden units OLS needs for each (-1: never reached)
 
 
 def train_forward_model(
@@ -39,9 +41,13 @@ def train_forward_model(
     max_centers: int | None = None,
 ) -> ForwardModel:
     """f̃: θ -> x by OLS with the margin the knee heuristic picks (no ground truth involved)."""
-    knee = learning.choose_margin(theta_deg, x_mm, spread, margins, max_centers=max_centers)
+    margins = np.asarray(margins, dtype=float)
+    sizes = learning.size_margin_curve(theta_deg, x_mm, spread, margins, max_centers=max_centers)
+    knee = learning.knee_of_curve(margins, sizes)
     net = learning.Rbfn.fit_ols(theta_deg, x_mm, spread, knee.margin, max_centers=max_centers)
-    return ForwardModel(net=net, margin_mm=float(knee.margin), knee=knee, spread=spread)
+    return ForwardModel(
+        net=net, margin_mm=float(knee.margin), knee=knee, spread=spread, margins=margins, sizes=sizes
+    )
 
 
 def variant_functions(name: str, net: learning.Rbfn, arm: ArmKinematics) -> tuple[Callable, Callable]:

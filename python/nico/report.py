@@ -50,6 +50,7 @@ STAGE_ROWS = {
         [
             ("pointing_max_angle_deg", "blind, max angle to the shoulder-target line [deg]", "on the line"),
             ("pointing_feedback_max_angle_deg", "with feedback, max angle [deg]", "-"),
+            ("reachability_accuracy", "reachable-or-not classifier, test accuracy", "proposed (§5.2)"),
         ],
     ),
     "joint_attention": ("Joint attention with a simulated caregiver (Ch. 6)", []),

@@ -3,7 +3,7 @@ scored by the exact kinematics; pointing ends on the shoulder-target line."""
 
 import numpy as np
 import pytest
-from nico import reach_experiment, reaching, vision
+from nico import reach_experiment, reachability, reaching, vision
 from nico.babbling import BabbleConfig, babble
 from nico.kinematics import ArmKinematics
 
@@ -90,3 +90,11 @@ def test_issue_6_numbers_on_rendered_babbling(tmp_path):
     assert m["neck_feedback_curvature"] > 0.0
     files = reach_experiment.write(result, reach_experiment.ReachConfig(), data.config, tmp_path)
     assert all(p.exists() for p in files.values())
+
+
+def test_the_reachability_classifier_learns_from_its_own_tries(setup):
+    _, model, arm, rig, *_ = setup
+    result = reachability.evaluate(model.net, arm, rig, train=120, test=60, seed=3)
+    assert 0.3 < result["test_reachable_fraction"] < 0.8  # both classes are there
+    assert result["accuracy"] >= 0.85
+    assert result["accuracy"] > max(result["test_reachable_fraction"], 1 - result["test_reachable_fraction"])
