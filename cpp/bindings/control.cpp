@@ -1,4 +1,5 @@
-/// Bindings of cpp/nico/control: ITGA (Table 4.1), pointing (§5.2), ReachResult, condition number, pointing angle.
+/// Bindings of cpp/nico/control: ITGA (Table 4.1), pointing (§5.2), ReachResult, the tick-wise ReachController,
+/// condition number, pointing angle.
 /// A forward model or Jacobian may be an Rbfn (or its bound predict/jacobian), run in C++ without the GIL, or any
 /// Python callable θ (d,) -> x (3,) / J (3, d), called with the GIL.
 
@@ -15,6 +16,7 @@
 #include "nico/control/itga.hpp"
 #include "nico/control/pointing.hpp"
 #include "nico/control/pseudo_inverse.hpp"
+#include "nico/control/reach_controller.hpp"
 #include "nico/learning/rbfn.hpp"
 
 namespace py = pybind11;
@@ -133,6 +135,92 @@ py::array_t<bool> bools(const std::vector<bool>& v) {
   return a;
 }
 
+/// The number of joints a controller drives: given, else the limits' length, else the Rbfn's input size.
+Eigen::Index joints_of(std::optional<Eigen::Index> num_joints, const control::JointLimits& limits,
+                       const py::object& forward, const py::object& jacobian) {
+  if (num_joints) return *num_joints;
+  if (limits.lower.size() != 0) return limits.lower.size();
+  if (limits.upper.size() != 0) return limits.upper.size();
+  if (const Rbfn* net = rbfn_of(forward, "predict", "__call__")) return net->input_dim();
+  if (const Rbfn* net = rbfn_of(jacobian, "jacobian")) return net->input_dim();
+  throw std::invalid_argument("ReachController: give num_joints or joint_limits when no Rbfn is passed");
+}
+
+void bind_reach_controller(py::module_& m) {
+  using control::ReachController;
+  using control::ReachState;
+  using control::ReachTick;
+  py::enum_<ReachState>(m, "ReachState", "Controller state; the values of reach_status_t's constants.")
+      .value("IDLE", ReachState::kIdle)
+      .value("REACHING", ReachState::kReaching)
+      .value("POINTING", ReachState::kPointing)
+      .value("CONVERGED", ReachState::kConverged)
+      .value("NOT_CONVERGED", ReachState::kNotConverged)
+      .value("REJECTED", ReachState::kRejected);
+  py::class_<ReachTick>(m, "ReachTick", "The outcome of one controller tick (deg, mm).")
+      .def_readonly("state", &ReachTick::state)
+      .def_readonly("command", &ReachTick::command, "Joint angles to command [deg]: new if moved, else held.")
+      .def_readonly("moved", &ReachTick::moved, "A new command was computed this tick.")
+      .def_readonly("steps", &ReachTick::steps, "Iterations since the target was set.")
+      .def_readonly("predicted", &ReachTick::predicted, "f~(command) [mm].")
+      .def_readonly("distance", &ReachTick::distance, "||target - predicted|| [mm].")
+      .def_readonly("condition_number", &ReachTick::condition_number)
+      .def_readonly("visual_feedback", &ReachTick::visual_feedback, "The perceived hand replaced f~(theta).")
+      .def_readonly("error", &ReachTick::error, "Why input was ignored this tick ('' if none was).")
+      .def("__repr__", [](const ReachTick& t) {
+        return "ReachTick(state=" + std::string(control::to_string(t.state)) +
+               ", moved=" + (t.moved ? "True" : "False") + ", steps=" + std::to_string(t.steps) +
+               ", distance=" + py::repr(py::float_(t.distance)).cast<std::string>() + ")";
+      });
+  py::class_<ReachController>(m, "ReachController",
+                              "ITGA one iteration per tick (Table 4.1), optionally pointing (5.2); use "
+                              "nico.ReachController.")
+      .def(py::init([](const py::object& forward, const py::object& jacobian, const std::optional<Array>& lower,
+                       const std::optional<Array>& upper, std::optional<Eigen::Index> num_joints, double step_size,
+                       int max_steps, double damping, double tolerance, const py::object& null_space, bool pointing,
+                       double kappa_threshold, std::vector<int> elbow_columns, bool latch, double min_progress) {
+             control::ReachControllerOptions o;
+             o.itga.limits = limits_of(lower, upper);
+             const Eigen::Index d = joints_of(num_joints, o.itga.limits, forward, jacobian);
+             o.itga.step_size = step_size;
+             o.itga.max_steps = max_steps;
+             o.itga.damping = damping;
+             o.itga.tolerance = tolerance;
+             o.itga.null_space = gradient_of(null_space, d);
+             if (pointing) {
+               o.pointing = control::TruncationOptions{};
+               o.pointing->kappa_threshold = kappa_threshold;
+               o.pointing->elbow_columns = std::move(elbow_columns);
+               o.pointing->latch = latch;
+               o.pointing->min_progress = min_progress;
+             }
+             return ReachController(forward_of(forward, d), jacobian_of(jacobian, d), d, std::move(o));
+           }),
+           py::arg("forward"), py::arg("jacobian"), py::arg("lower"), py::arg("upper"), py::arg("num_joints"),
+           py::arg("step_size"), py::arg("max_steps"), py::arg("damping"), py::arg("tolerance"), py::arg("null_space"),
+           py::arg("pointing"), py::arg("kappa_threshold"), py::arg("elbow_columns"), py::arg("latch"),
+           py::arg("min_progress"), py::keep_alive<1, 2>(),  // an Rbfn's fast path holds a pointer to it
+           py::keep_alive<1, 3>())
+      .def(
+          "set_target", [](ReachController& c, const Array& target) { c.set_target(point_arg(target, "target")); },
+          py::arg("target"), "Starts a reach to target (mm); NaN/inf raise ValueError and leave it REJECTED (idle).")
+      .def("clear_target", &ReachController::clear_target, "Drops the target: IDLE, holding.")
+      .def(
+          "tick",
+          [](ReachController& c, const Array& theta, const std::optional<Array>& perceived_hand) {
+            const Eigen::VectorXd q = vector_arg(theta, "theta");
+            std::optional<Eigen::Vector3d> hand;
+            if (perceived_hand) hand = point_arg(*perceived_hand, "perceived_hand");
+            py::gil_scoped_release release;
+            return c.tick(q, hand);
+          },
+          py::arg("theta"), py::arg("perceived_hand") = py::none(),
+          "One ITGA iteration from the measured theta (deg); perceived_hand (mm) replaces f~(theta) (Eq. 4.13).")
+      .def_property_readonly("state", &ReachController::state)
+      .def_property_readonly("target", &ReachController::target, "Target [mm], or None.")
+      .def_property_readonly("num_joints", &ReachController::num_joints);
+}
+
 std::string repr(const ReachResult& r) {
   return "ReachResult(converged=" + std::string(r.converged ? "True" : "False") + ", steps=" + std::to_string(r.steps) +
          ", distance=" + py::repr(py::float_(r.distance)).cast<std::string>() + ", stop_reason='" + r.stop_reason +
@@ -229,6 +317,8 @@ void bind_control(py::module_& m) {
       py::arg("max_steps"), py::arg("feedback"), py::arg("lower"), py::arg("upper"), py::arg("damping"),
       py::arg("kappa_threshold"), py::arg("elbow_columns"), py::arg("latch"), py::arg("min_progress"),
       "Pointing (§5.2); use nico.point.");
+
+  bind_reach_controller(m);
 
   m.def(
       "pointing_angle",

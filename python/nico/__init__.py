@@ -7,7 +7,16 @@ try:
 except PackageNotFoundError:  # running from a source tree without an install
     __version__ = "0.0.0"
 
-from nico.control import ReachResult, condition_number, itga, point, pointing_angle  # noqa: E402
+from nico.control import (  # noqa: E402
+    ReachController,
+    ReachResult,
+    ReachState,
+    ReachTick,
+    condition_number,
+    itga,
+    point,
+    pointing_angle,
+)
 from nico.learning import (  # noqa: E402
     KneeResult,
     ModelFileError,
@@ -24,7 +33,10 @@ __all__ = [
     "KneeResult",
     "ModelFileError",
     "Rbfn",
+    "ReachController",
     "ReachResult",
+    "ReachState",
+    "ReachTick",
     "RlsUpdater",
     "choose_margin",
     "condition_number",

@@ -268,4 +268,3 @@ from nico import cli_develop, cli_reaching  # noqa: E402,F401  (they register th
 
 def main() -> None:
     app()
-

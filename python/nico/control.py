@@ -7,6 +7,9 @@ the thesis: joint angles in degrees, positions in mm.
 with no Python round-trip), the Rbfn's bound ``predict`` / ``jacobian`` method (same fast path), or any
 Python callable θ (d,) -> x (3,) / J (3, d). So the four variants of Eq. 4.9-4.12 are
 ``itga(net, net, ...)``, ``itga(net, J, ...)``, ``itga(f, net, ...)`` and ``itga(f, J, ...)``.
+
+``ReachController`` is the same algorithm one iteration per control tick (what ``nico-reach`` runs at
+10 Hz); batch and tick-wise forms share their step functions in C++.
 """
 
 from __future__ import annotations
@@ -15,11 +18,21 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
-from nico._core import ReachResult, condition_number, pointing_angle
+from nico._core import ReachController as _CoreReachController
+from nico._core import ReachResult, ReachState, ReachTick, condition_number, pointing_angle
 from nico._core import _itga as _core_itga
 from nico._core import _point as _core_point
 
-__all__ = ["ReachResult", "condition_number", "itga", "point", "pointing_angle"]
+__all__ = [
+    "ReachController",
+    "ReachResult",
+    "ReachState",
+    "ReachTick",
+    "condition_number",
+    "itga",
+    "point",
+    "pointing_angle",
+]
 
 Feedback = Callable[[np.ndarray], "np.ndarray | None"]
 
@@ -140,3 +153,56 @@ def point(
         hand = result.positions[-1] if result.steps else result.position_start
         result.pointing_angle = pointing_angle(_vector(shoulder, "shoulder"), hand, target)
     return result
+
+
+class ReachController(_CoreReachController):
+    """The streaming form of :func:`itga` / :func:`point`: one Table 4.1 iteration per control tick.
+
+    ``set_target(x)`` (mm; NaN/inf raise ValueError and leave the controller ``REJECTED``, idle), then
+    each ``tick(theta, perceived_hand=None)`` steps once from the measured ``theta`` (deg) — x~ is the
+    perceived hand when given (Eq. 4.13), else ``forward(theta)`` — and returns a :class:`ReachTick`:
+    ``command`` (deg, clamped into ``joint_limits``), ``moved``, ``state`` (:class:`ReachState`),
+    ``steps``, ``predicted`` (mm), ``distance``, ``condition_number``, ``visual_feedback``, ``error``.
+    A NaN joint state holds the last command. Feeding each command back as the next ``theta`` gives
+    the path of ``itga`` (or of ``point`` with ``pointing=True``) with the same arguments.
+    ``forward`` / ``jacobian`` as for :func:`itga`; ``num_joints`` is needed only when neither the
+    limits nor an Rbfn tell it.
+    """
+
+    def __init__(
+        self,
+        forward,
+        jacobian,
+        joint_limits=None,
+        step_size: float = 10.0,
+        max_steps: int = 1000,
+        *,
+        num_joints: int | None = None,
+        damping: float = 0.0,
+        tolerance: float = 0.0,
+        null_space: Callable[[np.ndarray], np.ndarray] | None = None,
+        pointing: bool = False,
+        kappa_threshold: float = 30.0,
+        elbow_columns: Sequence[int] = (2, 3),
+        latch: bool = True,
+        min_progress: float = 1e-3,
+    ) -> None:
+        rows = None if joint_limits is None else len(joint_limits)
+        lower, upper = _limits(joint_limits, rows)
+        super().__init__(
+            forward,
+            jacobian,
+            lower,
+            upper,
+            num_joints,
+            float(step_size),
+            int(max_steps),
+            float(damping),
+            float(tolerance),
+            null_space,
+            bool(pointing),
+            float(kappa_threshold),
+            [int(c) for c in elbow_columns],
+            bool(latch),
+            float(min_progress),
+        )

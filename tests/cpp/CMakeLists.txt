@@ -35,6 +35,9 @@ nico_add_gtest(test_vision vision/test_camera_model.cpp vision/test_camera_io.cp
   vision/test_stereo_pipeline.cpp)
 target_link_libraries(test_vision PRIVATE nico::vision)
 
-nico_add_gtest(test_control control/test_itga.cpp control/test_pointing.cpp
+nico_add_gtest(test_control control/test_itga.cpp control/test_pointing.cpp control/test_reach_controller.cpp
   control/test_gyro_integrator.cpp)
 target_link_libraries(test_control PRIVATE nico::control)
+
+nico_add_gtest(test_reach_node control/test_reach_node.cpp)
+target_link_libraries(test_reach_node PRIVATE nico_reach_node)

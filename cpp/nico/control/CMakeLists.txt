@@ -3,6 +3,7 @@ add_library(nico_control STATIC
   gyro_integrator.cpp
   itga.cpp
   pointing.cpp
+  reach_controller.cpp
   pseudo_inverse.cpp)
 add_library(nico::control ALIAS nico_control)
 target_include_directories(nico_control PUBLIC ${PROJECT_SOURCE_DIR}/cpp)

@@ -12,12 +12,7 @@ namespace nico::control {
 
 namespace detail {
 
-void check_inputs(const Eigen::VectorXd& theta_start, const Eigen::Vector3d& target, double step_size, int max_steps,
-                  const JointLimits& limits) {
-  const auto d = theta_start.size();
-  if (d == 0) throw std::invalid_argument("itga: theta_start is empty");
-  if (!theta_start.allFinite()) throw std::invalid_argument("itga: theta_start contains NaN or inf");
-  if (!target.allFinite()) throw std::invalid_argument("itga: target contains NaN or inf");
+void check_settings(double step_size, int max_steps, const JointLimits& limits, Eigen::Index d) {
   if (!(step_size > 0.0) || !std::isfinite(step_size))
     throw std::invalid_argument("itga: step_size must be a finite number > 0");
   if (max_steps < 1) throw std::invalid_argument("itga: max_steps must be >= 1");
@@ -28,6 +23,15 @@ void check_inputs(const Eigen::VectorXd& theta_start, const Eigen::Vector3d& tar
   }
   if (limits.lower.size() != 0 && limits.upper.size() != 0 && (limits.lower.array() > limits.upper.array()).any())
     throw std::invalid_argument("itga: a lower joint limit exceeds its upper limit");
+}
+
+void check_inputs(const Eigen::VectorXd& theta_start, const Eigen::Vector3d& target, double step_size, int max_steps,
+                  const JointLimits& limits) {
+  const auto d = theta_start.size();
+  if (d == 0) throw std::invalid_argument("itga: theta_start is empty");
+  if (!theta_start.allFinite()) throw std::invalid_argument("itga: theta_start contains NaN or inf");
+  if (!target.allFinite()) throw std::invalid_argument("itga: target contains NaN or inf");
+  check_settings(step_size, max_steps, limits, d);
   if (limits.lower.size() != 0 && (theta_start.array() < limits.lower.array()).any())
     throw std::invalid_argument("itga: theta_start lies below a lower joint limit");
   if (limits.upper.size() != 0 && (theta_start.array() > limits.upper.array()).any())
@@ -79,15 +83,57 @@ ReachResult start_result(const ForwardFn& forward, const FeedbackFn& feedback, c
   return r;
 }
 
-void record(ReachResult& r, const Eigen::VectorXd& theta, const Eigen::Vector3d& x) {
+double step_towards(const Eigen::Vector3d& target, const Eigen::Vector3d& x, double step_size, Eigen::Vector3d& dx) {
+  const Eigen::Vector3d d = target - x;
+  const double norm = d.norm();
+  const double alpha = norm > step_size ? step_size / norm : 1.0;
+  dx = alpha * d;
+  return alpha;
+}
+
+Eigen::VectorXd reach_update(const Eigen::MatrixXd& J, const Eigen::VectorXd& theta, const Eigen::Vector3d& dx,
+                             const ItgaOptions& options) {
+  Eigen::VectorXd dtheta = pinv_solve(J, dx, options.damping);
+  if (options.null_space) {
+    const Eigen::VectorXd z = options.null_space(theta);
+    if (z.size() != theta.size() || !z.allFinite())
+      throw std::runtime_error("itga: the null-space gradient must be finite with one entry per joint");
+    dtheta += null_space_project(J, z, options.damping);
+  }
+  return clamp(theta + dtheta, options.limits);
+}
+
+void record(ReachResult& r, const ItgaStep& step, const Eigen::Vector3d& x, bool perceived,
+            const Eigen::Vector3d& target) {
+  r.theta = step.theta;
   const auto i = r.path.rows();
-  r.path.conservativeResize(i + 1, theta.size());
-  r.path.row(i) = theta.transpose();
+  r.path.conservativeResize(i + 1, step.theta.size());
+  r.path.row(i) = step.theta.transpose();
   r.positions.conservativeResize(i + 1, 3);
   r.positions.row(i) = x.transpose();
+  r.condition_numbers.push_back(step.condition_number);
+  r.perceived.push_back(perceived);
+  r.truncated.push_back(step.truncated);
+  r.steps = static_cast<int>(i) + 1;
+  r.distance = (target - x).norm();
 }
 
 }  // namespace detail
+
+ItgaStep itga_step(const JacobianFn& jacobian, const Eigen::VectorXd& theta, const Eigen::Vector3d& x,
+                   const Eigen::Vector3d& target, const ItgaOptions& options) {
+  ItgaStep step;
+  Eigen::Vector3d dx;
+  step.alpha = detail::step_towards(target, x, options.step_size, dx);
+  const Eigen::MatrixXd J = detail::jacobian_at(jacobian, theta);
+  step.theta = detail::reach_update(J, theta, dx, options);
+  step.condition_number = condition_number(J);
+  return step;
+}
+
+bool itga_done(const ItgaOptions& options, double alpha, double distance) {
+  return options.tolerance > 0.0 ? distance <= options.tolerance : alpha == 1.0;
+}
 
 ReachResult itga(const ForwardFn& forward, const JacobianFn& jacobian, const Eigen::VectorXd& theta_start,
                  const Eigen::Vector3d& target, const ItgaOptions& options, const FeedbackFn& feedback) {
@@ -105,28 +151,10 @@ ReachResult itga(const ForwardFn& forward, const JacobianFn& jacobian, const Eig
     return r;
   }
   for (int i = 1; i <= options.max_steps; ++i) {
-    const Eigen::Vector3d d = target - x;
-    const double norm = d.norm();
-    const double alpha = norm > options.step_size ? options.step_size / norm : 1.0;
-    const Eigen::Vector3d dx = alpha * d;
-    const Eigen::MatrixXd J = detail::jacobian_at(jacobian, r.theta);
-    Eigen::VectorXd dtheta = pinv_solve(J, dx, options.damping);
-    if (options.null_space) {
-      const Eigen::VectorXd z = options.null_space(r.theta);
-      if (z.size() != r.theta.size() || !z.allFinite())
-        throw std::runtime_error("itga: the null-space gradient must be finite with one entry per joint");
-      dtheta += null_space_project(J, z, options.damping);
-    }
-    r.theta = detail::clamp(r.theta + dtheta, options.limits);
-    x = detail::observe(forward, feedback, r.theta, seen);
-    r.condition_numbers.push_back(condition_number(J));
-    r.perceived.push_back(seen);
-    r.truncated.push_back(false);
-    detail::record(r, r.theta, x);
-    r.steps = i;
-    r.distance = (target - x).norm();
-    const bool done = options.tolerance > 0.0 ? r.distance <= options.tolerance : alpha == 1.0;
-    if (done) {
+    const ItgaStep step = itga_step(jacobian, r.theta, x, target, options);
+    x = detail::observe(forward, feedback, step.theta, seen);
+    detail::record(r, step, x, seen, target);
+    if (itga_done(options, step.alpha, r.distance)) {
       r.converged = true;
       r.stop_reason = "converged";
       break;

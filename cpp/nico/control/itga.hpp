@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <functional>
 #include <optional>
+#include <string>
 
 #include "nico/control/reach_result.hpp"
 
@@ -45,7 +46,28 @@ struct ItgaOptions {
 ReachResult itga(const ForwardFn& forward, const JacobianFn& jacobian, const Eigen::VectorXd& theta_start,
                  const Eigen::Vector3d& target, const ItgaOptions& options = {}, const FeedbackFn& feedback = {});
 
+/// One iteration of a loop of Table 4.1 up to (not including) the new observation x̃.
+struct ItgaStep {
+  Eigen::VectorXd theta;          ///< θ̃ after the step, clamped into the limits (the input θ when stop is set)
+  double alpha = 0.0;             ///< α of this step; 1 means the target lay within one step
+  double condition_number = 0.0;  ///< κ of the Jacobian used (J' when truncated)
+  bool truncated = false;         ///< pointing drove only the kept (shoulder) columns
+  std::string stop;               ///< pointing only: "aligned" or "singular" when it ended without a step
+};
+
+/// One ITGA iteration from θ̃ with estimate x̃: α = min(1, step/‖xt − x̃‖), Δx = α(xt − x̃),
+/// θ̃ ← clamp(θ̃ + J#(θ̃)Δx [+ (I − J#J) z(θ̃)]). itga() and the tick-wise ReachController both run it.
+/// Throws std::runtime_error if J or z is non-finite or wrongly shaped.
+ItgaStep itga_step(const JacobianFn& jacobian, const Eigen::VectorXd& theta, const Eigen::Vector3d& x,
+                   const Eigen::Vector3d& target, const ItgaOptions& options);
+
+/// Whether a reach ends after a step with `alpha` that left `distance` (mm) to go: α = 1 (Table 4.1), or
+/// distance ≤ tolerance when options.tolerance > 0.
+bool itga_done(const ItgaOptions& options, double alpha, double distance);
+
 namespace detail {
+/// Checks of the settings alone (step size, step cap, limits of d joints); throws std::invalid_argument.
+void check_settings(double step_size, int max_steps, const JointLimits& limits, Eigen::Index d);
 /// Shared argument checks of itga and point.
 void check_inputs(const Eigen::VectorXd& theta_start, const Eigen::Vector3d& target, double step_size, int max_steps,
                   const JointLimits& limits);
@@ -56,11 +78,17 @@ Eigen::Vector3d observe(const ForwardFn& forward, const FeedbackFn& feedback, co
                         bool& perceived);
 /// J(θ), checked to be 3 × d and finite.
 Eigen::MatrixXd jacobian_at(const JacobianFn& jacobian, const Eigen::VectorXd& theta);
+/// α and Δx = α(xt − x̃) of Table 4.1, α = min(1, step/‖xt − x̃‖).
+double step_towards(const Eigen::Vector3d& target, const Eigen::Vector3d& x, double step_size, Eigen::Vector3d& dx);
+/// clamp(θ + J#Δx [+ (I − J#J) z(θ)]): the joint update of a reaching (untruncated) step.
+Eigen::VectorXd reach_update(const Eigen::MatrixXd& J, const Eigen::VectorXd& theta, const Eigen::Vector3d& dx,
+                             const ItgaOptions& options);
 /// A result at the start posture: empty path, x̃(0) observed, distance to the target, "max_steps".
 ReachResult start_result(const ForwardFn& forward, const FeedbackFn& feedback, const Eigen::VectorXd& theta_start,
                          const Eigen::Vector3d& target);
-/// Appends one step's θ̃ and x̃ to the result's path.
-void record(ReachResult& r, const Eigen::VectorXd& theta, const Eigen::Vector3d& x);
+/// Appends a step, its new x̃ and whether x̃ was perceived to the result, and updates theta, steps and distance.
+void record(ReachResult& r, const ItgaStep& step, const Eigen::Vector3d& x, bool perceived,
+            const Eigen::Vector3d& target);
 }  // namespace detail
 
 }  // namespace nico::control

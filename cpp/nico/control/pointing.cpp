@@ -11,64 +11,79 @@
 
 namespace nico::control {
 
+std::vector<Eigen::Index> kept_columns(const TruncationOptions& truncation, Eigen::Index d) {
+  if (!(truncation.kappa_threshold > 1.0)) throw std::invalid_argument("point: kappa_threshold must be > 1");
+  if (!(truncation.min_progress >= 0.0)) throw std::invalid_argument("point: min_progress must be >= 0");
+  const auto& elbow = truncation.elbow_columns;
+  std::vector<Eigen::Index> kept;
+  for (Eigen::Index j = 0; j < d; ++j) {
+    if (std::find(elbow.begin(), elbow.end(), j) == elbow.end()) kept.push_back(j);
+  }
+  for (const int c : elbow) {
+    if (c < 0 || c >= d) throw std::invalid_argument("point: an elbow column index is out of range");
+  }
+  if (kept.empty()) throw std::invalid_argument("point: no joint is left once the elbow columns are dropped");
+  return kept;
+}
+
+ItgaStep point_step(const JacobianFn& jacobian, const Eigen::VectorXd& theta, const Eigen::Vector3d& x,
+                    const Eigen::Vector3d& target, const ItgaOptions& reach, const TruncationOptions& truncation,
+                    const std::vector<Eigen::Index>& kept, bool& truncated) {
+  ItgaStep step;
+  Eigen::Vector3d dx;
+  step.alpha = detail::step_towards(target, x, reach.step_size, dx);
+  const Eigen::MatrixXd J = detail::jacobian_at(jacobian, theta);
+  step.condition_number = condition_number(J);
+  if (!truncation.latch) truncated = false;
+  if (!truncated && step.condition_number > truncation.kappa_threshold) truncated = true;
+  step.truncated = truncated;
+  if (!truncated) {
+    step.theta = detail::reach_update(J, theta, dx, reach);
+    return step;
+  }
+  step.theta = theta;
+  Eigen::MatrixXd Jp(3, static_cast<Eigen::Index>(kept.size()));
+  for (std::size_t k = 0; k < kept.size(); ++k) Jp.col(static_cast<Eigen::Index>(k)) = J.col(kept[k]);
+  step.condition_number = condition_number(Jp);
+  if (step.condition_number > truncation.singular_kappa) {
+    step.stop = "singular";
+    return step;
+  }
+  const Eigen::VectorXd dp = least_squares_solve(Jp, dx);
+  if ((Jp * dp).norm() < truncation.min_progress) {
+    step.stop = "aligned";
+    return step;
+  }
+  Eigen::VectorXd dtheta = Eigen::VectorXd::Zero(theta.size());
+  for (std::size_t k = 0; k < kept.size(); ++k) dtheta(kept[k]) = dp(static_cast<Eigen::Index>(k));
+  step.theta = detail::clamp(theta + dtheta, reach.limits);
+  return step;
+}
+
 ReachResult point(const ForwardFn& forward, const JacobianFn& jacobian, const Eigen::VectorXd& theta_start,
                   const Eigen::Vector3d& target, const PointOptions& options, const FeedbackFn& feedback) {
   if (!forward || !jacobian) throw std::invalid_argument("point: forward and jacobian must be callable");
   detail::check_inputs(theta_start, target, options.step_size, options.max_steps, options.limits);
   if (!(options.damping >= 0.0)) throw std::invalid_argument("point: damping must be >= 0");
-  if (!(options.kappa_threshold > 1.0)) throw std::invalid_argument("point: kappa_threshold must be > 1");
-  if (!(options.min_progress >= 0.0)) throw std::invalid_argument("point: min_progress must be >= 0");
-  const auto d = theta_start.size();
-  std::vector<Eigen::Index> kept;
-  for (Eigen::Index j = 0; j < d; ++j) {
-    if (std::find(options.elbow_columns.begin(), options.elbow_columns.end(), j) == options.elbow_columns.end())
-      kept.push_back(j);
-  }
-  for (const int c : options.elbow_columns) {
-    if (c < 0 || c >= d) throw std::invalid_argument("point: an elbow column index is out of range");
-  }
-  if (kept.empty()) throw std::invalid_argument("point: no joint is left once the elbow columns are dropped");
+  const std::vector<Eigen::Index> kept = kept_columns(options, theta_start.size());
+  ItgaOptions reach;
+  reach.step_size = options.step_size;
+  reach.damping = options.damping;
+  reach.limits = options.limits;
 
   ReachResult r = detail::start_result(forward, feedback, theta_start, target);
   Eigen::Vector3d x = r.position_start;
   bool seen = false;
   bool truncated = false;
-  Eigen::MatrixXd Jp(3, static_cast<Eigen::Index>(kept.size()));
   for (int i = 1; i <= options.max_steps; ++i) {
-    const Eigen::Vector3d diff = target - x;
-    const double norm = diff.norm();
-    const double alpha = norm > options.step_size ? options.step_size / norm : 1.0;
-    const Eigen::Vector3d dx = alpha * diff;
-    const Eigen::MatrixXd J = detail::jacobian_at(jacobian, r.theta);
-    double kappa = condition_number(J);
-    if (!options.latch) truncated = false;
-    if (!truncated && kappa > options.kappa_threshold) truncated = true;
-    Eigen::VectorXd dtheta = Eigen::VectorXd::Zero(d);
-    if (truncated) {
-      for (std::size_t k = 0; k < kept.size(); ++k) Jp.col(static_cast<Eigen::Index>(k)) = J.col(kept[k]);
-      kappa = condition_number(Jp);
-      if (kappa > options.singular_kappa) {
-        r.stop_reason = "singular";
-        break;
-      }
-      const Eigen::VectorXd dp = least_squares_solve(Jp, dx);
-      if ((Jp * dp).norm() < options.min_progress) {
-        r.stop_reason = "aligned";
-        break;
-      }
-      for (std::size_t k = 0; k < kept.size(); ++k) dtheta(kept[k]) = dp(static_cast<Eigen::Index>(k));
-    } else {
-      dtheta = pinv_solve(J, dx, options.damping);
+    const ItgaStep step = point_step(jacobian, r.theta, x, target, reach, options, kept, truncated);
+    if (!step.stop.empty()) {
+      r.stop_reason = step.stop;
+      break;
     }
-    r.theta = detail::clamp(r.theta + dtheta, options.limits);
-    x = detail::observe(forward, feedback, r.theta, seen);
-    r.condition_numbers.push_back(kappa);
-    r.perceived.push_back(seen);
-    r.truncated.push_back(truncated);
-    detail::record(r, r.theta, x);
-    r.steps = i;
-    r.distance = (target - x).norm();
-    if (alpha == 1.0) {
+    x = detail::observe(forward, feedback, step.theta, seen);
+    detail::record(r, step, x, seen, target);
+    if (step.alpha == 1.0) {
       r.converged = true;
       r.stop_reason = "converged";
       break;

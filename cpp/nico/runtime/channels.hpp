@@ -14,5 +14,8 @@ inline const std::string kImuChannel = "NICO_IMU";                             /
 inline const std::string kSceneCommandChannel = "NICO_SCENE_COMMAND";          ///< scene_command_t (simulator)
 inline const std::string kStereoChannel = "NICO_STEREO";                       ///< stereo_image_t
 inline const std::string kLoopStatsChannel = "NICO_LOOP_STATS";                ///< loop_stats_t
+inline const std::string kTargetChannel = "NICO_TARGET";                       ///< point3_t, eye frame
+inline const std::string kHandChannel = "NICO_HAND";                           ///< point3_t, perceived hand, eye frame
+inline const std::string kReachStatusChannel = "NICO_REACH_STATUS";            ///< reach_status_t
 
 }  // namespace nico::runtime

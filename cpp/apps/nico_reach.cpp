@@ -1,0 +1,250 @@
+/// nico-reach: the 10 Hz reaching (and pointing) controller as a standalone LCM node. Loads a saved forward
+/// model (Rbfn), takes NICO_JOINT_STATE, NICO_TARGET and optionally NICO_HAND or NICO_STEREO, runs one ITGA
+/// iteration per tick and publishes NICO_JOINT_COMMAND, NICO_REACH_STATUS and (once a second) NICO_LOOP_STATS.
+
+#include <cmath>
+#include <csignal>
+#include <cstdlib>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app_paths.hpp"
+#include "nico/control/reach_controller.hpp"
+#include "nico/drivers/joint_table.hpp"
+#include "nico/learning/model_io.hpp"
+#include "nico/runtime/channels.hpp"
+#include "nico/runtime/clock.hpp"
+#include "nico/runtime/fixed_rate_executor.hpp"
+#include "nico/runtime/loop_stats_message.hpp"
+#include "nico/runtime/message_codec.hpp"
+#include "nico/vision/camera_io.hpp"
+#include "reach_node.hpp"
+
+namespace {
+
+volatile std::sig_atomic_t g_stop = 0;
+constexpr double kGuardSeconds = 2e-3;
+constexpr int kMaxMessagesPerTick = 100;  // bounds the tick's intake under a flood
+void on_signal(int) { g_stop = 1; }
+
+void usage(std::ostream& out) {
+  out << "usage: nico-reach --model PATH [options]\n"
+         "  The reaching controller (ITGA, thesis Table 4.1) as an LCM node at a fixed rate. Each tick: one ITGA\n"
+         "  step from the newest NICO_JOINT_STATE towards the newest NICO_TARGET (point3_t, eye frame), with the\n"
+         "  perceived hand (NICO_HAND, or found in NICO_STEREO with --stereo-rig) replacing the model's\n"
+         "  prediction when fresh; publishes NICO_JOINT_COMMAND (only when it moves), NICO_REACH_STATUS every\n"
+         "  tick and NICO_LOOP_STATS once a second.\n"
+         "  --model PATH          forward model saved by Rbfn.save (theta [deg] of --joints -> hand [mm]); required\n"
+         "  --joints A,B,...      the model's input joints, in order (default: the six right-arm joints\n"
+         "                        right_shoulder_roll,right_shoulder_pitch,right_elbow_pitch,\n"
+         "                        right_lower_arm_twist,right_wrist_roll,right_wrist_twist)\n"
+         "  --joint-table PATH    joint ranges used as the command limits (default models/nico/joints.csv)\n"
+         "  --step-size MM        Cartesian step bound per tick [mm] (default 10)\n"
+         "  --max-steps N         steps before a reach ends NOT_CONVERGED (default 300)\n"
+         "  --damping L           damping of the pseudo-inverse [mm/deg] (default 0: Table 4.1 exactly)\n"
+         "  --point               point at targets out of reach (drop the elbow columns when kappa(J) is high)\n"
+         "  --kappa-threshold K   condition number above which pointing truncates J (default 30)\n"
+         "  --stereo-rig PATH     stereo rig YAML: find the hand ball in NICO_STEREO pairs (visual feedback)\n"
+         "  --rate HZ             loop rate (default 10)\n"
+         "  --max-age S           reject messages older than S seconds by their utime (default 0.5)\n"
+         "  --watchdog S          hold (command nothing) when the newest joint state is older (default 0.3)\n"
+         "  --retarget-mm MM      a target moving less than this does not restart the reach (default 1)\n"
+         "  --lcm-url URL         LCM URL (default: $LCM_DEFAULT_URL, else LCM's default)\n"
+         "  --duration S          stop after S seconds of wall time (default: until SIGINT/SIGTERM)\n"
+         "  --quiet               no start, watchdog and end reports on stdout\n"
+         "  --json                at exit print one JSON object as the last stdout line (timing in ms,\n"
+         "                        counters, final state)\n";
+}
+
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+nico::control::JointLimits limits_deg(const nico::drivers::JointTable& table, const std::vector<std::string>& joints) {
+  nico::control::JointLimits limits;
+  limits.lower.resize(static_cast<Eigen::Index>(joints.size()));
+  limits.upper.resize(static_cast<Eigen::Index>(joints.size()));
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    const auto& spec = table.at(joints[j]);
+    limits.lower(static_cast<Eigen::Index>(j)) = spec.range_min * 180.0 / M_PI;
+    limits.upper(static_cast<Eigen::Index>(j)) = spec.range_max * 180.0 / M_PI;
+  }
+  return limits;
+}
+
+void print_json(const nico::runtime::LoopStatistics& s, const nico::apps::ReachNode& node,
+                const nico::control::ReachController& controller) {
+  const auto& c = node.counters();
+  const auto& t = node.last_tick();
+  std::ostringstream out;
+  out << std::setprecision(6) << "{\"node\": \"nico-reach\", \"ticks\": " << s.ticks
+      << ", \"deadline_misses\": " << s.deadline_misses << ", \"tick_compute_p50_ms\": " << s.compute_p50 * 1e3
+      << ", \"tick_compute_p99_ms\": " << s.compute_p99 * 1e3 << ", \"tick_compute_max_ms\": " << s.compute_max * 1e3
+      << ", \"loop_jitter_p99_ms\": " << s.jitter_p99 * 1e3 << ", \"stale_messages\": " << c.stale_messages()
+      << ", \"stale\": " << c.stale << ", \"out_of_order\": " << c.out_of_order
+      << ", \"from_future\": " << c.from_future << ", \"invalid\": " << c.invalid
+      << ", \"joint_states\": " << c.joint_states << ", \"targets\": " << c.targets
+      << ", \"rejected_targets\": " << c.rejected_targets << ", \"hands\": " << c.hands
+      << ", \"stereo_pairs\": " << c.stereo_pairs << ", \"hands_seen\": " << c.hands_seen
+      << ", \"commands\": " << c.commands << ", \"watchdog_trips\": " << c.watchdog_trips
+      << ", \"holding\": " << (node.holding() ? "true" : "false") << ", \"state\": \""
+      << nico::control::to_string(controller.state()) << "\", \"steps\": " << t.steps
+      << ", \"distance_mm\": " << t.distance << "}";
+  std::cout << out.str() << std::endl;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string url, model_path, joint_table_path, stereo_rig_path;
+  std::vector<std::string> joints = nico::apps::default_reach_joints();
+  double duration = 0.0, rate = 10.0, max_age = 0.5, watchdog = 0.3, retarget_mm = 1.0, kappa_threshold = 30.0;
+  bool quiet = false, json = false, pointing = false;
+  nico::control::ItgaOptions itga;
+  itga.max_steps = 300;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const bool has_value = i + 1 < argc;
+    try {
+      if (arg == "--help" || arg == "-h") {
+        usage(std::cout);
+        return 0;
+      } else if (arg == "--model" && has_value) {
+        model_path = argv[++i];
+      } else if (arg == "--joints" && has_value) {
+        joints = split(argv[++i]);
+      } else if (arg == "--joint-table" && has_value) {
+        joint_table_path = argv[++i];
+      } else if (arg == "--step-size" && has_value) {
+        itga.step_size = std::stod(argv[++i]);
+      } else if (arg == "--max-steps" && has_value) {
+        itga.max_steps = std::stoi(argv[++i]);
+      } else if (arg == "--damping" && has_value) {
+        itga.damping = std::stod(argv[++i]);
+      } else if (arg == "--point") {
+        pointing = true;
+      } else if (arg == "--kappa-threshold" && has_value) {
+        kappa_threshold = std::stod(argv[++i]);
+      } else if (arg == "--stereo-rig" && has_value) {
+        stereo_rig_path = argv[++i];
+      } else if (arg == "--rate" && has_value) {
+        rate = std::stod(argv[++i]);
+      } else if (arg == "--max-age" && has_value) {
+        max_age = std::stod(argv[++i]);
+      } else if (arg == "--watchdog" && has_value) {
+        watchdog = std::stod(argv[++i]);
+      } else if (arg == "--retarget-mm" && has_value) {
+        retarget_mm = std::stod(argv[++i]);
+      } else if (arg == "--lcm-url" && has_value) {
+        url = argv[++i];
+      } else if (arg == "--duration" && has_value) {
+        duration = std::stod(argv[++i]);
+      } else if (arg == "--quiet") {
+        quiet = true;
+      } else if (arg == "--json") {
+        json = true;
+      } else {
+        std::cerr << "nico-reach: unknown or incomplete argument '" << arg << "'\n";
+        usage(std::cerr);
+        return 2;
+      }
+    } catch (const std::exception&) {
+      std::cerr << "nico-reach: bad value for " << arg << "\n";
+      return 2;
+    }
+  }
+  if (model_path.empty()) {
+    std::cerr << "nico-reach: --model PATH is required (a forward model saved by Rbfn.save)\n";
+    return 2;
+  }
+  if (!(rate > 0) || !(max_age > 0) || !(watchdog > 0) || !(retarget_mm >= 0) || joints.empty()) {
+    std::cerr << "nico-reach: --rate, --max-age and --watchdog must be > 0, --retarget-mm >= 0, --joints non-empty\n";
+    return 2;
+  }
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  try {
+    nico::learning::Rbfn model = nico::learning::load_model(model_path);
+    if (model.input_dim() != static_cast<Eigen::Index>(joints.size()) || model.output_dim() != 3)
+      throw std::invalid_argument("model '" + model_path + "' maps " + std::to_string(model.input_dim()) + " -> " +
+                                  std::to_string(model.output_dim()) + ", but " + std::to_string(joints.size()) +
+                                  " joint angles -> 3 coordinates are needed");
+    const auto table = nico::drivers::JointTable::load_csv(joint_table_path.empty() ? nico::apps::joint_table_path()
+                                                                                    : joint_table_path);
+    itga.limits = limits_deg(table, joints);
+    nico::control::ReachControllerOptions options;
+    options.itga = itga;
+    if (pointing) {
+      options.pointing = nico::control::TruncationOptions{};
+      options.pointing->kappa_threshold = kappa_threshold;
+    }
+    nico::control::ReachController controller(std::move(model), options);
+    nico::runtime::LcmBus bus(url);
+    nico::apps::ReachNodeOptions node_options;
+    node_options.joints = joints;
+    node_options.freshness.max_age_us = static_cast<int64_t>(max_age * 1e6);
+    node_options.watchdog_us = static_cast<int64_t>(watchdog * 1e6);
+    node_options.retarget_mm = retarget_mm;
+    nico::apps::ReachNode node(controller, bus, node_options);
+    if (!stereo_rig_path.empty()) node.set_stereo_rig(nico::vision::load_stereo_yaml(stereo_rig_path));
+    if (!quiet)
+      std::cout << "nico-reach: " << joints.size() << " joints, model of " << controller.num_joints() << " inputs, on '"
+                << bus.url() << "' at " << rate << " Hz" << (pointing ? ", pointing" : "")
+                << (stereo_rig_path.empty() ? "" : ", stereo vision") << std::endl;
+    nico::runtime::FixedRateExecutor executor(1.0 / rate);
+    const auto start = nico::runtime::FixedRateExecutor::Clock::now();
+    const auto elapsed = [&] {
+      return std::chrono::duration<double>(nico::runtime::FixedRateExecutor::Clock::now() - start).count();
+    };
+    const int stats_every = std::max(1, static_cast<int>(std::lround(rate)));
+    bool was_holding = true;
+    while (!g_stop && (duration <= 0 || elapsed() < duration)) {
+      // Wait on LCM until shortly before the tick, so that no message handled late can delay it; sleep the rest
+      // precisely, then take in what arrived meanwhile as part of the tick's work.
+      for (double left = executor.seconds_until_next(); left > kGuardSeconds && !g_stop;
+           left = executor.seconds_until_next())
+        bus.handle(std::max(1, static_cast<int>((left - kGuardSeconds) * 1000.0)));
+      if (g_stop) break;
+      executor.wait_next();
+      executor.begin_tick();
+      for (int n = 0; n < kMaxMessagesPerTick && bus.handle(0); ++n) {
+      }
+      node.tick(nico::runtime::now_utime());
+      executor.end_tick();
+      if (!quiet && node.holding() != was_holding && node.counters().joint_states > 0)
+        std::cout << "nico-reach: " << (node.holding() ? node.last_error() : "joint state is back: resuming")
+                  << std::endl;
+      was_holding = node.holding();
+      const auto stats = executor.statistics();
+      if (stats.ticks % stats_every == 0) {
+        const auto msg = nico::runtime::to_message(stats, "nico-reach", node.counters().stale_messages(),
+                                                   nico::runtime::now_utime());
+        const auto bytes = nico::runtime::encode_message(msg);
+        bus.publish(nico::runtime::kLoopStatsChannel, bytes.data(), bytes.size());
+      }
+    }
+    const auto s = executor.statistics();
+    if (!quiet) {
+      const auto& c = node.counters();
+      std::cout << "nico-reach: " << s.ticks << " ticks, " << s.deadline_misses << " deadline misses, compute p50 "
+                << s.compute_p50 * 1e3 << " ms p99 " << s.compute_p99 * 1e3 << " ms; " << c.commands
+                << " commands, final state " << nico::control::to_string(controller.state()) << "; rejected: stale "
+                << c.stale << ", out of order " << c.out_of_order << ", from the future " << c.from_future
+                << ", invalid " << c.invalid << ", targets " << c.rejected_targets << "; watchdog trips "
+                << c.watchdog_trips << (node.last_error().empty() ? "" : " (last: " + node.last_error() + ")")
+                << std::endl;
+    }
+    if (json) print_json(s, node, controller);
+  } catch (const std::exception& e) {
+    std::cerr << "nico-reach: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,237 @@
+#include "reach_node.hpp"
+
+#include <cmath>
+#include <nico_lcm/joint_command_t.hpp>
+#include <nico_lcm/joint_state_t.hpp>
+#include <nico_lcm/point3_t.hpp>
+#include <nico_lcm/reach_status_t.hpp>
+#include <nico_lcm/stereo_image_t.hpp>
+#include <opencv2/core.hpp>
+#include <stdexcept>
+
+#include "nico/runtime/channels.hpp"
+#include "nico/runtime/clock.hpp"
+#include "nico/runtime/message_codec.hpp"
+
+namespace nico::apps {
+
+namespace {
+
+using control::ReachState;
+using Status = nico_lcm::reach_status_t;
+static_assert(Status::IDLE == static_cast<int8_t>(ReachState::kIdle) &&
+                  Status::REACHING == static_cast<int8_t>(ReachState::kReaching) &&
+                  Status::POINTING == static_cast<int8_t>(ReachState::kPointing) &&
+                  Status::CONVERGED == static_cast<int8_t>(ReachState::kConverged) &&
+                  Status::NOT_CONVERGED == static_cast<int8_t>(ReachState::kNotConverged) &&
+                  Status::REJECTED == static_cast<int8_t>(ReachState::kRejected),
+              "ReachState must match reach_status_t's constants");
+
+constexpr double kDegPerRad = 180.0 / M_PI;
+const std::string kHandObject = "hand_ball";
+
+template <class Message>
+void publish(runtime::LcmBus& bus, const std::string& channel, const Message& msg) {
+  const auto bytes = runtime::encode_message(msg);
+  bus.publish(channel, bytes.data(), bytes.size());
+}
+
+/// An rgb8 image_t as a CV_8UC3 view of its bytes; throws DecodeError if it is not one.
+cv::Mat view(const nico_lcm::image_t& image) {
+  if (image.pixel_format != "rgb8" || image.width <= 0 || image.height <= 0 || image.row_stride < 3 * image.width ||
+      static_cast<int64_t>(image.data.size()) < static_cast<int64_t>(image.row_stride) * image.height)
+    throw runtime::DecodeError("stereo_image_t: expected rgb8 frames whose data fill width x height");
+  return cv::Mat(image.height, image.width, CV_8UC3, const_cast<uint8_t*>(image.data.data()),
+                 static_cast<std::size_t>(image.row_stride));
+}
+
+}  // namespace
+
+const std::vector<std::string>& default_reach_joints() {
+  static const std::vector<std::string> joints = {"right_shoulder_roll",   "right_shoulder_pitch", "right_elbow_pitch",
+                                                  "right_lower_arm_twist", "right_wrist_roll",     "right_wrist_twist"};
+  return joints;
+}
+
+ReachNode::ReachNode(control::ReachController& controller, runtime::LcmBus& bus, ReachNodeOptions options)
+    : controller_(controller),
+      bus_(bus),
+      options_(std::move(options)),
+      state_fresh_(options_.freshness),
+      target_fresh_(options_.freshness),
+      hand_fresh_(options_.freshness),
+      stereo_fresh_(options_.freshness) {
+  if (static_cast<Eigen::Index>(options_.joints.size()) != controller_.num_joints())
+    throw std::invalid_argument("reach node: " + std::to_string(options_.joints.size()) + " joints named, but the " +
+                                "controller drives " + std::to_string(controller_.num_joints()));
+  if (options_.watchdog_us <= 0) throw std::invalid_argument("reach node: the watchdog timeout must be > 0");
+  using Bytes = std::vector<uint8_t>;
+  bus_.subscribe(runtime::kJointStateChannel, [this](const std::string&, const Bytes& b) { on_joint_state(b); });
+  bus_.subscribe(runtime::kTargetChannel, [this](const std::string&, const Bytes& b) { on_target(b); });
+  bus_.subscribe(runtime::kHandChannel, [this](const std::string&, const Bytes& b) { on_hand(b); });
+  bus_.subscribe(runtime::kStereoChannel, [this](const std::string&, const Bytes& b) { on_stereo(b); });
+}
+
+ReachNode::~ReachNode() = default;
+
+void ReachNode::set_stereo_rig(const vision::StereoRig& rig) {
+  rig_ = rig;
+  pipeline_ = std::make_unique<vision::StereoPipeline>(rig);  // its lookup tables now, not in the first tick
+}
+
+void ReachNode::reject(const std::string& why) {
+  ++counters_.invalid;
+  last_error_ = why;
+}
+
+bool ReachNode::fresh(runtime::FreshnessCheck& check, int64_t utime) {
+  const auto verdict = check.check(utime, runtime::now_utime());
+  if (verdict == runtime::Freshness::kFresh) return true;
+  if (verdict == runtime::Freshness::kStale) ++counters_.stale;
+  if (verdict == runtime::Freshness::kOutOfOrder) ++counters_.out_of_order;
+  if (verdict == runtime::Freshness::kFromFuture) ++counters_.from_future;
+  last_error_ = std::string("rejected a message: ") + runtime::to_string(verdict);
+  return false;
+}
+
+void ReachNode::on_joint_state(const std::vector<uint8_t>& bytes) {
+  try {
+    const auto msg = runtime::decode_message<nico_lcm::joint_state_t>(bytes.data(), bytes.size());
+    const auto n = static_cast<std::size_t>(msg.num_joints);
+    if (msg.name.size() != n || msg.position.size() != n)
+      throw runtime::DecodeError("joint_state_t: array sizes disagree with num_joints");
+    if (!msg.calibrated) return reject("joint_state_t is not calibrated: positions are meaningless");
+    Eigen::VectorXd theta(static_cast<Eigen::Index>(options_.joints.size()));
+    for (std::size_t j = 0; j < options_.joints.size(); ++j) {
+      std::size_t i = 0;
+      while (i < n && msg.name[i] != options_.joints[j]) ++i;
+      if (i == n) return reject("joint_state_t lacks joint '" + options_.joints[j] + "'");
+      theta(static_cast<Eigen::Index>(j)) = msg.position[i] * kDegPerRad;
+    }
+    if (!fresh(state_fresh_, msg.utime)) return;
+    theta_deg_ = theta;
+    ++counters_.joint_states;
+  } catch (const std::exception& e) {
+    reject(e.what());
+  }
+}
+
+void ReachNode::on_target(const std::vector<uint8_t>& bytes) {
+  try {
+    const auto msg = runtime::decode_message<nico_lcm::point3_t>(bytes.data(), bytes.size());
+    if (!fresh(target_fresh_, msg.utime)) return;
+    ++counters_.targets;
+    if (!msg.valid) return;  // not seen: keep reaching for the last one
+    const Eigen::Vector3d target = Eigen::Map<const Eigen::Vector3d>(msg.position) * 1000.0;
+    const auto& current = controller_.target();
+    if (current && target.allFinite() && (target - *current).norm() < options_.retarget_mm) return;
+    try {
+      controller_.set_target(target);
+    } catch (const std::invalid_argument& e) {
+      ++counters_.rejected_targets;
+      last_error_ = e.what();
+    }
+  } catch (const std::exception& e) {
+    reject(e.what());
+  }
+}
+
+void ReachNode::on_hand(const std::vector<uint8_t>& bytes) {
+  try {
+    const auto msg = runtime::decode_message<nico_lcm::point3_t>(bytes.data(), bytes.size());
+    if (!fresh(hand_fresh_, msg.utime)) return;
+    ++counters_.hands;
+    const Eigen::Vector3d hand = Eigen::Map<const Eigen::Vector3d>(msg.position) * 1000.0;
+    if (msg.valid && hand.allFinite()) {
+      hand_mm_ = hand;
+      hand_utime_ = msg.utime;
+    }
+  } catch (const std::exception& e) {
+    reject(e.what());
+  }
+}
+
+void ReachNode::on_stereo(const std::vector<uint8_t>& bytes) {
+  if (!rig_) return;  // no rig given: the images are not for us
+  try {
+    auto pair = std::make_unique<nico_lcm::stereo_image_t>(
+        runtime::decode_message<nico_lcm::stereo_image_t>(bytes.data(), bytes.size()));
+    if (!fresh(stereo_fresh_, pair->utime)) return;
+    ++counters_.stereo_pairs;
+    pending_pair_ = std::move(pair);  // processed at the next tick, inside its compute time
+  } catch (const std::exception& e) {
+    reject(e.what());
+  }
+}
+
+void ReachNode::perceive_hand() {
+  const auto pair = std::move(pending_pair_);
+  try {
+    const cv::Mat left = view(pair->left), right = view(pair->right);
+    if (left.size() != right.size()) throw runtime::DecodeError("stereo_image_t: left and right sizes differ");
+    if (!pipeline_ || pipeline_->rig().left().width() != left.cols || pipeline_->rig().left().height() != left.rows)
+      pipeline_ = std::make_unique<vision::StereoPipeline>(rig_->scaled_to(left.cols, left.rows));
+    const vision::StereoObservation seen = pipeline_->locate(left, right, kHandObject);
+    if (seen.visible && seen.estimate.valid) {
+      hand_mm_ = seen.estimate.position_mm;
+      hand_utime_ = pair->utime;
+      ++counters_.hands_seen;
+    }
+  } catch (const std::exception& e) {
+    reject(e.what());
+  }
+}
+
+void ReachNode::tick(int64_t utime) {
+  if (pending_pair_) perceive_hand();
+  const bool state_fresh = theta_deg_ && utime - state_fresh_.newest() <= options_.watchdog_us;
+  if (!state_fresh) {
+    if (!holding_) {
+      ++counters_.watchdog_trips;
+      last_error_ =
+          "watchdog: no fresh joint state for " + std::to_string(options_.watchdog_us / 1000) + " ms; holding";
+    }
+    holding_ = true;
+    publish_status(utime);
+    return;
+  }
+  holding_ = false;
+  std::optional<Eigen::Vector3d> hand;
+  if (hand_mm_ && utime - hand_utime_ <= options_.freshness.max_age_us) hand = hand_mm_;
+  hand_mm_.reset();
+  last_ = controller_.tick(*theta_deg_, hand);
+  if (!last_.error.empty()) last_error_ = last_.error;
+  if (last_.moved) publish_command(utime);
+  publish_status(utime);
+}
+
+void ReachNode::publish_command(int64_t utime) {
+  nico_lcm::joint_command_t cmd;
+  cmd.utime = utime;
+  cmd.num_joints = static_cast<int32_t>(options_.joints.size());
+  cmd.name = options_.joints;
+  for (Eigen::Index j = 0; j < last_.command.size(); ++j) cmd.position.push_back(last_.command(j) / kDegPerRad);
+  cmd.max_velocity.assign(options_.joints.size(), options_.max_velocity);
+  cmd.max_effort.assign(options_.joints.size(), 0.0);
+  publish(bus_, runtime::kJointCommandChannel, cmd);
+  ++counters_.commands;
+}
+
+void ReachNode::publish_status(int64_t utime) {
+  Status status;
+  status.utime = utime;
+  status.state = static_cast<int8_t>(controller_.state());
+  status.steps = last_.steps;
+  const Eigen::Vector3d target = controller_.target().value_or(Eigen::Vector3d::Zero());
+  for (int i = 0; i < 3; ++i) {
+    status.target[i] = target(i) / 1000.0;
+    status.predicted[i] = last_.predicted(i) / 1000.0;
+  }
+  status.distance = last_.distance / 1000.0;
+  status.step_size = controller_.options().itga.step_size / 1000.0;
+  status.condition_number = last_.condition_number;
+  status.visual_feedback = last_.visual_feedback;
+  publish(bus_, runtime::kReachStatusChannel, status);
+}
+
+}  // namespace nico::apps

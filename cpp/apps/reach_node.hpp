@@ -1,0 +1,96 @@
+#pragma once
+/// The reaching controller as an LCM node (the heart of nico-reach): takes the arm's joint state, the target,
+/// and optionally the perceived hand (NICO_HAND, or found in NICO_STEREO pairs) when they pass the freshness
+/// check; each tick runs one ReachController iteration and publishes the joint command and the reach status.
+/// A watchdog holds (commands nothing) while no fresh joint state has arrived for a while.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "nico/control/reach_controller.hpp"
+#include "nico/runtime/freshness.hpp"
+#include "nico/runtime/lcm_bus.hpp"
+#include "nico/vision/stereo_pipeline.hpp"
+
+namespace nico_lcm {
+class stereo_image_t;
+}
+
+namespace nico::apps {
+
+/// The right arm's joints, in the forward model's input order.
+const std::vector<std::string>& default_reach_joints();
+
+struct ReachNodeOptions {
+  std::vector<std::string> joints = default_reach_joints();  ///< θ order of the controller
+  runtime::FreshnessOptions freshness;                       ///< for every incoming channel
+  int64_t watchdog_us = 300000;  ///< hold once the newest joint state is older than this [us]
+  double retarget_mm = 1.0;      ///< a target that moved less than this does not restart the reach [mm]
+  double max_velocity = 0.0;     ///< joint_command_t max_velocity [rad/s]; 0 = driver default
+};
+
+/// What the node has received and done, by outcome.
+struct ReachNodeCounters {
+  int64_t joint_states = 0, targets = 0, hands = 0, stereo_pairs = 0;  ///< accepted messages
+  int64_t hands_seen = 0;        ///< stereo pairs in which the hand ball was triangulated
+  int64_t commands = 0;          ///< joint commands published
+  int64_t rejected_targets = 0;  ///< non-finite targets
+  int64_t stale = 0;             ///< rejected: older than max_age
+  int64_t out_of_order = 0;      ///< rejected: older than one already accepted
+  int64_t from_future = 0;       ///< rejected: stamped ahead of the clock
+  int64_t invalid = 0;           ///< rejected: malformed, uncalibrated, missing joints, wrong frame size
+  int64_t watchdog_trips = 0;    ///< times the joint state went quiet and the node began holding
+  int64_t stale_messages() const { return stale + out_of_order + from_future; }
+};
+
+class ReachNode {
+ public:
+  /// Subscribes on `bus`; `controller` and `bus` must outlive the node. The controller's joints are
+  /// options.joints; throws std::invalid_argument if their number differs.
+  ReachNode(control::ReachController& controller, runtime::LcmBus& bus, ReachNodeOptions options = {});
+  ~ReachNode();
+
+  /// From now on find the hand ball in NICO_STEREO pairs with this rig (frames of another size: it is scaled).
+  void set_stereo_rig(const vision::StereoRig& rig);
+
+  /// One control tick at `utime` [us]: vision on the newest pair, the watchdog, one controller iteration,
+  /// then NICO_JOINT_COMMAND (only when the controller moved) and NICO_REACH_STATUS.
+  void tick(int64_t utime);
+
+  const ReachNodeCounters& counters() const { return counters_; }
+  const control::ReachTick& last_tick() const { return last_; }
+  /// The watchdog holds: no fresh joint state.
+  bool holding() const { return holding_; }
+  const std::string& last_error() const { return last_error_; }
+
+ private:
+  bool fresh(runtime::FreshnessCheck& check, int64_t utime);
+  void on_joint_state(const std::vector<uint8_t>& bytes);
+  void on_target(const std::vector<uint8_t>& bytes);
+  void on_hand(const std::vector<uint8_t>& bytes);
+  void on_stereo(const std::vector<uint8_t>& bytes);
+  void perceive_hand();
+  void publish_command(int64_t utime);
+  void publish_status(int64_t utime);
+  void reject(const std::string& why);
+
+  control::ReachController& controller_;
+  runtime::LcmBus& bus_;
+  ReachNodeOptions options_;
+  runtime::FreshnessCheck state_fresh_, target_fresh_, hand_fresh_, stereo_fresh_;
+  std::optional<Eigen::VectorXd> theta_deg_;  // newest accepted joint state
+  std::optional<Eigen::Vector3d> hand_mm_;    // newest perceived hand, used once
+  int64_t hand_utime_ = 0;
+  std::optional<vision::StereoRig> rig_;
+  std::unique_ptr<vision::StereoPipeline> pipeline_;  // for the frames' resolution
+  std::unique_ptr<nico_lcm::stereo_image_t> pending_pair_;
+  control::ReachTick last_;
+  bool holding_ = true;  // until the first joint state
+  ReachNodeCounters counters_;
+  std::string last_error_;
+};
+
+}  // namespace nico::apps

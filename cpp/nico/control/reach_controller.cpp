@@ -1,0 +1,148 @@
+/// ReachController: Table 4.1 one iteration per tick, sharing itga_step / point_step with itga() and point().
+
+#include "nico/control/reach_controller.hpp"
+
+#include <stdexcept>
+#include <utility>
+
+namespace nico::control {
+
+namespace {
+/// f̃(θ), checked to be finite (throws std::runtime_error).
+Eigen::Vector3d predict(const ForwardFn& forward, const Eigen::VectorXd& theta) {
+  bool perceived = false;
+  return detail::observe(forward, {}, theta, perceived);
+}
+}  // namespace
+
+const char* to_string(ReachState state) {
+  switch (state) {
+    case ReachState::kIdle:
+      return "IDLE";
+    case ReachState::kReaching:
+      return "REACHING";
+    case ReachState::kPointing:
+      return "POINTING";
+    case ReachState::kConverged:
+      return "CONVERGED";
+    case ReachState::kNotConverged:
+      return "NOT_CONVERGED";
+    case ReachState::kRejected:
+      return "REJECTED";
+  }
+  return "?";
+}
+
+ReachController::ReachController(ForwardFn forward, JacobianFn jacobian, Eigen::Index num_joints,
+                                 ReachControllerOptions options)
+    : forward_(std::move(forward)), jacobian_(std::move(jacobian)), d_(num_joints), options_(std::move(options)) {
+  if (!forward_ || !jacobian_) throw std::invalid_argument("reach controller: forward and jacobian must be callable");
+  if (d_ < 1) throw std::invalid_argument("reach controller: num_joints must be >= 1");
+  const ItgaOptions& o = options_.itga;
+  detail::check_settings(o.step_size, o.max_steps, o.limits, d_);
+  if (!(o.damping >= 0.0) || !(o.tolerance >= 0.0))
+    throw std::invalid_argument("reach controller: damping and tolerance must be >= 0");
+  if (options_.pointing) {
+    if (o.null_space) throw std::invalid_argument("reach controller: the null-space term is not used with pointing");
+    kept_ = kept_columns(*options_.pointing, d_);
+  }
+}
+
+ReachController::ReachController(learning::Rbfn model, ReachControllerOptions options)
+    : ReachController(std::make_shared<const learning::Rbfn>(std::move(model)), std::move(options)) {}
+
+ReachController::ReachController(std::shared_ptr<const learning::Rbfn> model, ReachControllerOptions options)
+    : ReachController([model](const Eigen::VectorXd& q) { return Eigen::Vector3d(model->predict(q)); },
+                      [model](const Eigen::VectorXd& q) { return model->jacobian(q); }, model->input_dim(),
+                      std::move(options)) {
+  if (model->output_dim() != 3)
+    throw std::invalid_argument("reach controller: the model must predict 3 coordinates, not " +
+                                std::to_string(model->output_dim()));
+}
+
+void ReachController::set_target(const Eigen::Vector3d& target_mm) {
+  if (!target_mm.allFinite()) {
+    target_.reset();
+    moving_ = false;
+    state_ = ReachState::kRejected;
+    throw std::invalid_argument("reach controller: the target contains NaN or inf");
+  }
+  target_ = target_mm;
+  moving_ = true;
+  steps_ = 0;
+  truncated_ = false;
+  state_ = ReachState::kReaching;
+}
+
+void ReachController::clear_target() {
+  target_.reset();
+  moving_ = false;
+  state_ = ReachState::kIdle;
+}
+
+void ReachController::finish(ReachState state) {
+  moving_ = false;
+  state_ = state;
+}
+
+ReachTick ReachController::hold(std::string error) {
+  last_.moved = false;
+  last_.visual_feedback = false;
+  last_.state = state_;
+  last_.steps = steps_;
+  last_.error = std::move(error);
+  return last_;
+}
+
+ReachTick ReachController::tick(const Eigen::VectorXd& theta_deg,
+                                const std::optional<Eigen::Vector3d>& perceived_hand) {
+  if (theta_deg.size() != d_)
+    return hold("joint state has " + std::to_string(theta_deg.size()) + " entries, not " + std::to_string(d_) +
+                ": holding");
+  if (!theta_deg.allFinite()) return hold("joint state contains NaN or inf: holding");
+  try {
+    if (!moving_) {
+      if (!target_) {  // idle: report where the model puts the hand
+        last_.predicted = predict(forward_, theta_deg);
+        last_.distance = 0.0;
+      }
+      return hold("");
+    }
+    const bool seen = perceived_hand && perceived_hand->allFinite();
+    const Eigen::Vector3d x = seen ? *perceived_hand : predict(forward_, theta_deg);
+    const ItgaOptions& o = options_.itga;
+    const ItgaStep step = options_.pointing
+                              ? point_step(jacobian_, theta_deg, x, *target_, o, *options_.pointing, kept_, truncated_)
+                              : itga_step(jacobian_, theta_deg, x, *target_, o);
+    last_.condition_number = step.condition_number;
+    if (step.stop == "aligned") {  // pointing along the shoulder–target line: done, without a step
+      finish(ReachState::kPointing);
+      return hold("");
+    }
+    if (!step.stop.empty()) {
+      finish(ReachState::kNotConverged);
+      return hold("pointing: " + step.stop + " truncated Jacobian");
+    }
+    const Eigen::Vector3d predicted = predict(forward_, step.theta);  // may throw: the step is then not taken
+    ++steps_;
+    last_.command = step.theta;
+    last_.predicted = predicted;
+    last_.distance = (*target_ - predicted).norm();
+    const bool done = options_.pointing ? step.alpha == 1.0 : itga_done(o, step.alpha, last_.distance);
+    if (done)
+      finish(ReachState::kConverged);
+    else if (steps_ >= o.max_steps)
+      finish(ReachState::kNotConverged);
+    else
+      state_ = step.truncated ? ReachState::kPointing : ReachState::kReaching;
+    ReachTick t = hold(seen || !perceived_hand ? "" : "perceived hand contains NaN or inf: ignored");
+    t.moved = true;
+    t.visual_feedback = seen;
+    return t;
+  } catch (const std::runtime_error& e) {  // the model gave NaN or a misshaped J: end the reach, holding
+    finish(ReachState::kNotConverged);
+    return hold(e.what());
+  }
+}
+
+}  // namespace nico::control

@@ -1,0 +1,94 @@
+#pragma once
+/// The streaming form of ITGA (Table 4.1) and pointing (§5.2): one iteration per control tick, from the joint
+/// state the robot reports, for a 10 Hz loop. θ in degrees, x in mm.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "nico/control/itga.hpp"
+#include "nico/control/pointing.hpp"
+#include "nico/learning/rbfn.hpp"
+
+namespace nico::control {
+
+/// The controller's state; the values are the constants of lcmtypes/reach_status_t.lcm.
+enum class ReachState : std::int8_t {
+  kIdle = 0,          ///< no target
+  kReaching = 1,      ///< stepping towards the target
+  kPointing = 2,      ///< driving the shoulder only (J'); stays so, without moving, once aligned
+  kConverged = 3,     ///< the target was reached (α = 1, or the tolerance met); holding
+  kNotConverged = 4,  ///< max_steps passed, J' singular, or the model failed; holding
+  kRejected = 5,      ///< the last target was rejected (NaN/inf); idle, holding
+};
+
+/// "IDLE", "REACHING", "POINTING", "CONVERGED", "NOT_CONVERGED", "REJECTED".
+const char* to_string(ReachState state);
+
+/// Settings of a ReachController.
+struct ReachControllerOptions {
+  ItgaOptions itga;  ///< step size, step cap, damping, tolerance, joint limits, null-space term
+  /// Set: point at targets out of reach, as point() does (the null-space term is then not used, as there).
+  std::optional<TruncationOptions> pointing;
+};
+
+/// The outcome of one tick.
+struct ReachTick {
+  ReachState state = ReachState::kIdle;
+  Eigen::VectorXd command;             ///< θ to command [deg]: this tick's step, else the held command (may be empty)
+  bool moved = false;                  ///< a new command was computed this tick
+  int steps = 0;                       ///< iterations since the target was set
+  Eigen::Vector3d predicted{0, 0, 0};  ///< f̃(command) [mm] (f̃(θ) while idle)
+  double distance = 0.0;               ///< ‖target − predicted‖ [mm] (0 without a target)
+  double condition_number = 0.0;       ///< κ of the Jacobian used (J' when pointing)
+  bool visual_feedback = false;        ///< the perceived hand replaced f̃(θ) as x̃ this tick (Eq. 4.13)
+  std::string error;                   ///< why input was ignored this tick (empty when none was)
+};
+
+class ReachController {
+ public:
+  /// A controller over f̃ and J̃ for d joints; throws std::invalid_argument on bad options.
+  ReachController(ForwardFn forward, JacobianFn jacobian, Eigen::Index num_joints, ReachControllerOptions options = {});
+  /// The same with a learned model (d inputs, 3 outputs), kept by the controller.
+  explicit ReachController(learning::Rbfn model, ReachControllerOptions options = {});
+  ReachController(std::shared_ptr<const learning::Rbfn> model, ReachControllerOptions options);
+
+  /// Starts a reach to x (mm, the model's frame). A non-finite target throws std::invalid_argument and leaves the
+  /// controller idle in state kRejected (no motion until the next good target).
+  void set_target(const Eigen::Vector3d& target_mm);
+  /// Drops the target: idle, holding.
+  void clear_target();
+
+  /// One iteration of Table 4.1 from the measured θ (deg): x̃ = perceived_hand (mm) if given and finite, else
+  /// f̃(θ); θ_new = clamp(θ + J#Δx) (or the pointing step). Only while kReaching/kPointing; other states hold.
+  /// A non-finite or mis-sized θ holds the last command and reports the error; never emits NaN.
+  ReachTick tick(const Eigen::VectorXd& theta_deg, const std::optional<Eigen::Vector3d>& perceived_hand = {});
+
+  ReachState state() const { return state_; }
+  const std::optional<Eigen::Vector3d>& target() const { return target_; }
+  Eigen::Index num_joints() const { return d_; }
+  const ReachControllerOptions& options() const { return options_; }
+
+ private:
+  /// The last report with nothing new commanded, in the current state.
+  ReachTick hold(std::string error);
+  /// Ends the movement in a holding state.
+  void finish(ReachState state);
+
+  ForwardFn forward_;
+  JacobianFn jacobian_;
+  Eigen::Index d_;
+  ReachControllerOptions options_;
+  std::vector<Eigen::Index> kept_;  // pointing: the columns kept when truncating
+  ReachState state_ = ReachState::kIdle;
+  std::optional<Eigen::Vector3d> target_;
+  bool moving_ = false;  // ticks iterate (reaching or pointing, not yet finished)
+  int steps_ = 0;
+  bool truncated_ = false;  // pointing's latch
+  ReachTick last_;          // the latest tick's report; its command is the one held
+};
+
+}  // namespace nico::control

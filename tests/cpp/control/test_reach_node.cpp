@@ -1,0 +1,236 @@
+/// nico-reach's node over an in-process LCM bus with the analytic arm: commands follow the controller, stale and
+/// NaN inputs are rejected and counted, and the watchdog holds while the joint state is quiet.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <nico_lcm/joint_command_t.hpp>
+#include <nico_lcm/joint_state_t.hpp>
+#include <nico_lcm/point3_t.hpp>
+#include <nico_lcm/reach_status_t.hpp>
+#include <nico_lcm/stereo_image_t.hpp>
+#include <opencv2/core.hpp>
+
+#include "arm.hpp"
+#include "nico/runtime/channels.hpp"
+#include "nico/runtime/clock.hpp"
+#include "nico/runtime/message_codec.hpp"
+#include "nico/vision/synthetic.hpp"
+#include "reach_node.hpp"
+
+namespace nico::apps {
+namespace {
+
+using control::test::Arm;
+constexpr double kRad = M_PI / 180.0;
+const std::vector<std::string> kJoints = {"j0", "j1", "j2", "j3"};
+// copies: EXPECT_EQ takes references, and the generated constants have no out-of-class definition
+constexpr int8_t kIdle = nico_lcm::reach_status_t::IDLE;
+constexpr int8_t kConverged = nico_lcm::reach_status_t::CONVERGED;
+constexpr int8_t kRejected = nico_lcm::reach_status_t::REJECTED;
+
+template <class Message>
+void publish(runtime::LcmBus& bus, const std::string& channel, const Message& msg) {
+  const auto bytes = runtime::encode_message(msg);
+  bus.publish(channel, bytes.data(), bytes.size());
+}
+
+/// The node, its controller on the arm, and everything the node publishes.
+struct Rig {
+  Arm arm;
+  runtime::LcmBus bus{"memq://"};
+  control::ReachController controller{arm.f(), arm.J(), 4, options()};
+  ReachNode node{controller, bus, node_options()};
+  std::vector<nico_lcm::joint_command_t> commands;
+  std::vector<nico_lcm::reach_status_t> statuses;
+
+  Rig() {
+    bus.subscribe(runtime::kJointCommandChannel, [this](const std::string&, const std::vector<uint8_t>& b) {
+      commands.push_back(runtime::decode_message<nico_lcm::joint_command_t>(b.data(), b.size()));
+    });
+    bus.subscribe(runtime::kReachStatusChannel, [this](const std::string&, const std::vector<uint8_t>& b) {
+      statuses.push_back(runtime::decode_message<nico_lcm::reach_status_t>(b.data(), b.size()));
+    });
+  }
+  static control::ReachControllerOptions options() {
+    control::ReachControllerOptions o;
+    o.itga.limits = Arm::limits();
+    return o;
+  }
+  static ReachNodeOptions node_options() {
+    ReachNodeOptions o;
+    o.joints = kJoints;
+    return o;
+  }
+  void drain() {
+    while (bus.handle(0)) {
+    }
+  }
+  void state(const Eigen::VectorXd& theta_deg, int64_t utime = runtime::now_utime()) {
+    nico_lcm::joint_state_t s;
+    s.utime = utime;
+    s.calibrated = true;
+    s.num_joints = 5;
+    s.name = {"other", "j0", "j1", "j2", "j3"};  // any order, other joints ignored
+    s.position = {0.5};
+    for (int j = 0; j < 4; ++j) s.position.push_back(theta_deg(j) * kRad);
+    s.encoder_counts.assign(5, 0);
+    s.velocity.assign(5, 0.0);
+    s.effort.assign(5, 0.0);
+    s.stalled.assign(5, false);
+    publish(bus, runtime::kJointStateChannel, s);
+    drain();
+  }
+  void target(const Eigen::Vector3d& mm, int64_t utime = runtime::now_utime()) {
+    nico_lcm::point3_t p;
+    p.utime = utime;
+    p.frame = "left_eye";
+    p.valid = true;
+    for (int i = 0; i < 3; ++i) p.position[i] = mm(i) / 1000.0, p.sigma[i] = 0.0;
+    publish(bus, runtime::kTargetChannel, p);
+    drain();
+  }
+  void tick() {
+    node.tick(runtime::now_utime());
+    drain();
+  }
+  Eigen::VectorXd last_command_deg() const {
+    Eigen::VectorXd q(4);
+    for (int j = 0; j < 4; ++j) q(j) = commands.back().position[j] / kRad;
+    return q;
+  }
+};
+
+TEST(ReachNode, CommandsTheControllersStepsUntilConverged) {
+  Rig r;
+  r.tick();  // nothing yet: holding, idle
+  EXPECT_TRUE(r.commands.empty());
+  ASSERT_EQ(r.statuses.size(), 1u);
+  EXPECT_EQ(r.statuses.back().state, kIdle);
+  const Eigen::Vector3d goal = r.arm.forward(Eigen::Vector4d(40, 30, 10, 60));
+  const control::ReachResult batch = control::itga(r.arm.f(), r.arm.J(), Arm::mid(), goal, Rig::options().itga);
+  r.state(Arm::mid());
+  r.target(goal);
+  for (int i = 0; i < 100 && r.controller.state() == control::ReachState::kReaching; ++i) {
+    r.tick();
+    r.state(r.last_command_deg());  // the robot follows exactly
+  }
+  ASSERT_EQ(static_cast<int>(r.commands.size()), batch.steps);
+  EXPECT_LT((r.last_command_deg() - batch.theta).norm(), 1e-9);
+  EXPECT_EQ(r.commands.back().name, kJoints);
+  const auto& s = r.statuses.back();
+  EXPECT_EQ(s.state, kConverged);
+  EXPECT_NEAR(s.distance, batch.distance / 1000.0, 1e-12);
+  EXPECT_NEAR(s.target[0], goal(0) / 1000.0, 1e-12);
+  r.tick();  // converged: status, but no more commands
+  EXPECT_EQ(static_cast<int>(r.commands.size()), batch.steps);
+  EXPECT_EQ(r.statuses.back().state, kConverged);
+}
+
+TEST(ReachNode, RejectsStaleAndNanTargetsAndNeverCommandsForThem) {
+  Rig r;
+  r.state(Arm::mid());
+  r.target(r.arm.forward(Eigen::Vector4d(40, 30, 10, 60)), runtime::now_utime() - 2'000'000);
+  EXPECT_EQ(r.node.counters().stale, 1);
+  r.tick();
+  EXPECT_EQ(r.statuses.back().state, kIdle);
+  r.target(Eigen::Vector3d(std::numeric_limits<double>::quiet_NaN(), 0, 0));
+  EXPECT_EQ(r.node.counters().rejected_targets, 1);
+  r.tick();
+  r.tick();
+  EXPECT_TRUE(r.commands.empty());
+  EXPECT_EQ(r.statuses.back().state, kRejected);
+  EXPECT_TRUE(std::isfinite(r.statuses.back().target[0]));
+}
+
+TEST(ReachNode, TheWatchdogHoldsWithoutFreshJointStateAndResumes) {
+  Rig r;
+  r.state(Arm::mid());
+  r.target(r.arm.forward(Eigen::Vector4d(40, 30, 10, 60)));
+  r.tick();
+  ASSERT_EQ(r.commands.size(), 1u);
+  EXPECT_FALSE(r.node.holding());
+  r.state(Arm::mid(), runtime::now_utime() - 400'000);  // accepted (< max_age) but older than the watchdog
+  EXPECT_EQ(r.node.counters().out_of_order, 1);         // and older than the newest: rejected anyway
+  r.node.tick(runtime::now_utime() + 400'000);          // 400 ms without a fresh state
+  r.drain();
+  EXPECT_TRUE(r.node.holding());
+  EXPECT_EQ(r.node.counters().watchdog_trips, 1);
+  EXPECT_EQ(r.commands.size(), 1u);  // held: nothing new commanded
+  r.state(r.last_command_deg());
+  r.tick();
+  EXPECT_FALSE(r.node.holding());
+  EXPECT_EQ(r.commands.size(), 2u);
+}
+
+/// A stereo pair of the rig with the green hand ball at `hand_mm` (eye frame) on a grey background.
+nico_lcm::stereo_image_t stereo_pair(const vision::StereoRig& rig, const Eigen::Vector3d& hand_mm, int64_t utime) {
+  nico_lcm::stereo_image_t pair;
+  pair.utime = utime;
+  for (const bool right : {false, true}) {
+    cv::Mat frame(rig.left().height(), rig.left().width(), CV_8UC3, cv::Scalar(180, 180, 180));
+    vision::SphereSpec ball;
+    ball.centre_mm = hand_mm;
+    vision::render_spheres(rig, right, {ball}, frame);
+    auto& image = right ? pair.right : pair.left;
+    image.utime = utime;
+    image.width = frame.cols;
+    image.height = frame.rows;
+    image.row_stride = 3 * frame.cols;
+    image.pixel_format = "rgb8";
+    image.num_data = image.row_stride * image.height;
+    image.data.assign(frame.data, frame.data + image.num_data);
+  }
+  return pair;
+}
+
+TEST(ReachNode, FindsTheHandInStereoPairsForVisualFeedback) {
+  Rig r;
+  const vision::StereoRig rig = vision::StereoRig::nico_default(320, 240);
+  r.node.set_stereo_rig(rig);
+  const Eigen::Vector3d hand(30.0, 40.0, 300.0);
+  r.state(Arm::mid());
+  r.target(r.arm.forward(Eigen::Vector4d(40, 30, 10, 60)));
+  publish(r.bus, runtime::kStereoChannel, stereo_pair(rig, hand, runtime::now_utime()));
+  r.drain();
+  r.tick();
+  EXPECT_EQ(r.node.counters().hands_seen, 1);
+  EXPECT_TRUE(r.statuses.back().visual_feedback);
+  // the step started from the perceived hand: its command is the controller's step from there
+  control::ReachController reference(r.arm.f(), r.arm.J(), 4, Rig::options());
+  reference.set_target(r.arm.forward(Eigen::Vector4d(40, 30, 10, 60)));
+  const control::ReachTick seen = reference.tick(Arm::mid(), hand);
+  const control::ReachTick blind = reference.tick(Arm::mid());
+  // triangulated to about a millimetre, i.e. a fraction of a degree here; the blind step differs by far more
+  EXPECT_LT((r.last_command_deg() - seen.command).norm(), 1.0);
+  EXPECT_GT((r.last_command_deg() - blind.command).norm(), 5.0);
+  r.state(r.last_command_deg());
+  r.tick();  // no new pair: the model's prediction again
+  EXPECT_FALSE(r.statuses.back().visual_feedback);
+}
+
+TEST(ReachNode, IgnoresUncalibratedOrIncompleteJointStates) {
+  Rig r;
+  nico_lcm::joint_state_t s;
+  s.utime = runtime::now_utime();
+  s.calibrated = false;
+  s.num_joints = 0;
+  publish(r.bus, runtime::kJointStateChannel, s);
+  s.calibrated = true;
+  s.num_joints = 1;
+  s.name = {"j0"};
+  s.position = {0.0};
+  s.encoder_counts = {0};
+  s.velocity = s.effort = {0.0};
+  s.stalled = {false};
+  publish(r.bus, runtime::kJointStateChannel, s);
+  r.drain();
+  EXPECT_EQ(r.node.counters().invalid, 2);
+  EXPECT_EQ(r.node.counters().joint_states, 0);
+  EXPECT_NE(r.node.last_error().find("j1"), std::string::npos);
+  EXPECT_THROW(ReachNode(r.controller, r.bus, ReachNodeOptions{}), std::invalid_argument);  // 6 names, 4 joints
+}
+
+}  // namespace
+}  // namespace nico::apps

@@ -1,0 +1,222 @@
+"""nico-reach, the 10 Hz reaching controller as an LCM node, against nico-sim in another process.
+
+A forward model is trained in the test (OLS on 400 kinematic samples of the right arm in the reaching
+scene, hand ball in the eye frame, the rest of the body at nico-sim's power-on posture); then, in a
+private network namespace, nico-sim (calibrated) and nico-reach run in real time while a probe
+publishes a reachable target, then a second one and a NaN target in the middle of that reach. The
+simulator's truth is not on LCM: the assertions read NICO_REACH_STATUS and NICO_JOINT_COMMAND.
+"""
+
+import csv
+import json
+import math
+import subprocess
+import sys
+import textwrap
+
+import numpy as np
+import pytest
+from nico import Rbfn, scene_path
+from nico._core import sim
+from nico.kinematics import ARM_JOINTS, ArmKinematics
+from nico.paths import models_dir
+from test_nico_sim import BIN, URL, in_namespace, last_json, needs_namespace
+
+PROBE = textwrap.dedent(
+    """
+    import json, math, sys, time
+    import lcm, nico_lcm
+    from nico._core import runtime
+    url, first, second = sys.argv[1], json.loads(sys.argv[2]), json.loads(sys.argv[3])
+    lc = lcm.LCM(url)
+    statuses, commands, stats, states = [], [], [], []
+    lc.subscribe("NICO_REACH_STATUS", lambda c, d: statuses.append(nico_lcm.reach_status_t.decode(d)))
+    lc.subscribe("NICO_JOINT_COMMAND", lambda c, d: commands.append(nico_lcm.joint_command_t.decode(d)))
+    lc.subscribe("NICO_LOOP_STATS", lambda c, d: stats.append(nico_lcm.loop_stats_t.decode(d)))
+    lc.subscribe("NICO_JOINT_STATE", lambda c, d: states.append(nico_lcm.joint_state_t.decode(d).calibrated))
+    def target(position_m):
+        msg = nico_lcm.point3_t()
+        msg.utime, msg.frame, msg.valid = runtime.now_utime(), "left_eye", True
+        msg.position, msg.sigma = position_m, [0.0, 0.0, 0.0]
+        lc.publish("NICO_TARGET", msg.encode())
+    def until(done, seconds, publish=None):
+        end, next_publish = time.time() + seconds, 0.0
+        while time.time() < end and not done():
+            if publish is not None and time.time() >= next_publish:
+                publish()
+                next_publish = time.time() + 0.2
+            lc.handle_timeout(20)
+    until(lambda: any(states) and statuses, 20)  # the sim has calibrated, nico-reach ticks
+    ready = bool(any(states) and statuses)
+    until(lambda: statuses[-1].state == 3, 15, lambda: target(first))   # CONVERGED
+    converged = statuses[-1]
+    n = len(statuses)
+    until(lambda: len(commands) > 0 and statuses[-1].state == 1 and len(statuses) > n + 2, 5,
+          lambda: target(second))                                       # REACHING the second target
+    reaching = statuses[-1].state
+    until(lambda: statuses[-1].state == 5, 3, lambda: target([math.nan, 0.0, 0.0]))  # REJECTED
+    rejected_at = statuses[-1].utime if statuses[-1].state == 5 else None
+    until(lambda: False, 1.0, lambda: target([math.nan, 0.0, 0.0]))
+    print(json.dumps({
+        "ready": ready,
+        "converged": {"state": converged.state, "distance": converged.distance, "steps": converged.steps,
+                      "target": list(converged.target)},
+        "reaching_second": reaching,
+        "rejected": rejected_at is not None,
+        "commands_after_reject": sum(c.utime >= rejected_at for c in commands) if rejected_at else -1,
+        "states_after_reject": sorted({s.state for s in statuses if rejected_at and s.utime >= rejected_at}),
+        "commands": [{"name": list(c.name), "position": list(c.position)} for c in commands],
+        "finite": all(math.isfinite(p) for c in commands for p in c.position),
+        "loop_stats": [s.node for s in stats],
+    }))
+    """
+)
+
+
+def joint_ranges() -> dict[str, tuple[float, float]]:
+    with open(models_dir() / "nico" / "joints.csv") as f:
+        return {r["name"]: (float(r["range_min"]), float(r["range_max"])) for r in csv.DictReader(f)}
+
+
+@pytest.fixture(scope="module")
+def arm():
+    """Exact kinematics with the body at nico-sim's power-on posture (the home keyframe)."""
+    return ArmKinematics(keyframe="home")
+
+
+@pytest.fixture(scope="module")
+def model_file(arm, tmp_path_factory):
+    rng = np.random.default_rng(5)
+    X = arm.random_posture_deg(rng, 400)
+    Y = np.array([arm(q) for q in X])
+    path = tmp_path_factory.mktemp("reach") / "arm.rbfn"
+    Rbfn.fit_ols(X, Y, 130.0, 2.0).save(path)
+    return path
+
+
+def test_help_names_every_option():
+    out = subprocess.run([BIN / "nico-reach", "--help"], capture_output=True, text=True, timeout=10)
+    assert out.returncode == 0
+    for option in (
+        "--model",
+        "--joints",
+        "--lcm-url",
+        "--duration",
+        "--quiet",
+        "--json",
+        "--stereo-rig",
+        "--point",
+    ):
+        assert option in out.stdout
+
+
+def test_bad_arguments_and_a_corrupt_model_fail_clearly(tmp_path, model_file):
+    out = subprocess.run([BIN / "nico-reach", "--frobnicate"], capture_output=True, text=True, timeout=10)
+    assert out.returncode == 2 and "--frobnicate" in out.stderr
+    out = subprocess.run([BIN / "nico-reach"], capture_output=True, text=True, timeout=10)
+    assert out.returncode == 2 and "--model" in out.stderr
+    corrupt = tmp_path / "corrupt.rbfn"
+    data = bytearray(model_file.read_bytes())
+    data[-10] ^= 0xFF
+    corrupt.write_bytes(bytes(data))
+    for path in (corrupt, tmp_path / "missing.rbfn"):
+        out = subprocess.run(
+            [BIN / "nico-reach", "--model", path, "--duration", "0.2", "--lcm-url", "memq://"],
+            capture_output=True,
+            text=True,
+            timeout=10,
+        )
+        assert out.returncode == 1 and path.name in out.stderr, out.stderr
+    out = subprocess.run(
+        [
+            BIN / "nico-reach",
+            "--model",
+            model_file,
+            "--joints",
+            "right_shoulder_roll",
+            "--lcm-url",
+            "memq://",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=10,
+    )
+    assert out.returncode == 1 and "6 -> 3" in out.stderr, out.stderr
+
+
+def test_runs_alone_and_reports_json(model_file):
+    out = subprocess.run(
+        [
+            BIN / "nico-reach",
+            "--model",
+            model_file,
+            "--duration",
+            "0.5",
+            "--lcm-url",
+            "memq://",
+            "--quiet",
+            "--json",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=10,
+    )
+    assert out.returncode == 0, out.stderr
+    report = last_json(out.stdout)
+    assert report["state"] == "IDLE" and report["commands"] == 0 and report["holding"]  # no joint state
+    assert 3 <= report["ticks"] <= 7
+    for key in (
+        "tick_compute_p50_ms",
+        "tick_compute_p99_ms",
+        "loop_jitter_p99_ms",
+        "deadline_misses",
+        "stale_messages",
+    ):
+        assert key in report
+
+
+@needs_namespace
+def test_reaches_a_target_against_nico_sim_and_rejects_nan(tmp_path, arm, model_file):
+    world = sim.World(str(scene_path("reach")))
+    world.reset_to_keyframe("home")
+    start = np.degrees([world.joint_positions[world.joint_index(n)] for n in ARM_JOINTS])
+    first = arm(start + [15.0, 20.0, -15.0, 0.0, 0.0, 0.0]) / 1000.0
+    second = arm(start + [-10.0, -15.0, 20.0, 0.0, 0.0, 0.0]) / 1000.0
+    probe = tmp_path / "probe.py"
+    probe.write_text(PROBE)
+    out = in_namespace(
+        f"""
+{BIN / "nico-sim"} --lcm-url '{URL}' --calibrate --speed 5 --duration 40 --quiet &
+sim=$!
+{BIN / "nico-reach"} --lcm-url '{URL}' --model {model_file} --duration 40 --json > {tmp_path}/reach.out 2>&1 &
+reach=$!
+{sys.executable} {probe} '{URL}' '{json.dumps(first.tolist())}' '{json.dumps(second.tolist())}'
+kill -INT $reach $sim
+wait $reach
+cat {tmp_path}/reach.out
+""",
+        timeout=90,
+    )
+    assert out.returncode == 0, out.stdout + out.stderr
+    lines = out.stdout.strip().splitlines()
+    result = json.loads(next(line for line in lines if line.startswith('{"ready"')))
+    report = last_json(out.stdout)
+    assert result["ready"], out.stdout
+    converged = result["converged"]
+    assert converged["state"] == 3, result  # CONVERGED
+    assert converged["distance"] < 2e-3  # [m] predicted hand to target after the last step
+    np.testing.assert_allclose(converged["target"], first, atol=1e-9)
+    assert result["reaching_second"] == 1  # REACHING
+    assert result["rejected"] and result["commands_after_reject"] == 0
+    assert result["states_after_reject"] == [5]  # REJECTED, and holding
+    ranges = joint_ranges()
+    assert result["commands"] and result["finite"]
+    for command in result["commands"]:
+        assert command["name"] == list(ARM_JOINTS)
+        for name, position in zip(command["name"], command["position"], strict=True):
+            low, high = ranges[name]
+            assert low - 1e-9 <= position <= high + 1e-9, (name, position)
+    assert "nico-reach" in result["loop_stats"]
+    assert report["state"] == "REJECTED" and report["rejected_targets"] >= 1
+    assert report["ticks"] > 0 and report["commands"] == len(result["commands"])
+    assert math.isfinite(report["tick_compute_p99_ms"])
