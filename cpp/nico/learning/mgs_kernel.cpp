@@ -1,5 +1,5 @@
 /// The hot loops of OLS, vectorised by hand with GCC/Clang generic vectors and cloned per CPU (GCC's target_clones
-/// picks the clone at load time). The sweep is bound by L2 bandwidth: two columns at a time share the loads of q
+/// picks the clone at load time). The sweep is bound by L2 bandwidth: four columns at a time share the loads of q
 /// and keep the columns in L1 between the dot product and the update. The AVX2 and AVX-512 clones contract
 /// multiply-adds into FMA (about 20 % faster), so their results agree with the baseline clone to rounding, not
 /// bit for bit.
@@ -36,14 +36,22 @@ NICO_INLINE void store(double* p, V8 v) { *reinterpret_cast<V8*>(p) = v; }
 NICO_INLINE V8 splat(double a) { return V8{} + a; }
 NICO_INLINE double sum(V8 v) { return ((v[0] + v[4]) + (v[1] + v[5])) + ((v[2] + v[6]) + (v[3] + v[7])); }
 
-/// The sweep for C adjacent columns at once.
+/// The sweep for C adjacent columns at once. While it updates them, it prefetches (into L1, for writing) the
+/// columns kPrefetchCols further on, which the next block reads first: the sweep streams the candidates from L2,
+/// and the hardware prefetcher alone leaves it about 30 % short of L2 bandwidth (measured at 400×400). `last`
+/// is the last column of the matrix; the prefetch never goes past it. Each column's arithmetic is independent of
+/// C and of the prefetch, so neither changes a result.
+constexpr std::ptrdiff_t kPrefetchCols = 2;
+
 template <int C>
 NICO_INLINE void sweep_block(double* first, std::ptrdiff_t n, std::ptrdiff_t stride, const double* q, double inv_nu,
-                             double* alpha, double* norm2) {
+                             double* alpha, double* norm2, const double* last) {
   double* p[C];
+  const double* ahead[C];
   V8 acc[C];
   for (int c = 0; c < C; ++c) {
     p[c] = first + c * stride;
+    ahead[c] = last - p[c] >= kPrefetchCols * stride ? p[c] + kPrefetchCols * stride : p[c];
     acc[c] = V8{};
   }
   std::ptrdiff_t i = 0;
@@ -64,6 +72,7 @@ NICO_INLINE void sweep_block(double* first, std::ptrdiff_t n, std::ptrdiff_t str
   for (i = 0; i + kLanes <= n; i += kLanes) {
     const V8 qv = load(q + i);
     for (int c = 0; c < C; ++c) {
+      __builtin_prefetch(ahead[c] + i, 1, 3);
       const V8 x = load(p[c] + i) - av[c] * qv;
       store(p[c] + i, x);
       nrm[c] += x * x;
@@ -129,57 +138,91 @@ void gaussian_of_squared_distances(const double* d2, std::ptrdiff_t n, double be
   for (; i < n; ++i) out[i] = exp_nonpositive(-beta2 * (d2[i] < 0.0 ? 0.0 : d2[i]));
 }
 
-NICO_CLONES
-void prepare_candidates(double* columns, std::ptrdiff_t rows, std::ptrdiff_t cols, bool centre, const double* r,
-                        std::ptrdiff_t k, double* ref, double* mean, double* nu, double* S) {
-  const std::ptrdiff_t n = rows;
-  for (std::ptrdiff_t j = 0; j < cols; ++j) {
-    double* p = columns + j * n;
-    V8 sq{}, sm{};
-    std::ptrdiff_t i = 0;
-    for (; i + kLanes <= n; i += kLanes) {
-      const V8 v = load(p + i);
-      sq += v * v;
-      sm += v;
+/// prepare_candidates for C adjacent columns at once: independent accumulation chains (the single-column loops
+/// wait on the latency of one accumulator); each column's arithmetic is exactly the single-column one.
+template <int C>
+NICO_INLINE void prepare_block(double* first, std::ptrdiff_t n, bool centre, const double* r, std::ptrdiff_t k,
+                               double* ref, double* mean, double* nu, double* S) {
+  double* p[C];
+  V8 sq[C], sm[C];
+  for (int c = 0; c < C; ++c) {
+    p[c] = first + c * n;
+    sq[c] = V8{};
+    sm[c] = V8{};
+  }
+  std::ptrdiff_t i = 0;
+  for (; i + kLanes <= n; i += kLanes)
+    for (int c = 0; c < C; ++c) {
+      const V8 v = load(p[c] + i);
+      sq[c] += v * v;
+      sm[c] += v;
     }
-    double s2 = sum(sq), s1 = sum(sm);
-    for (; i < n; ++i) {
-      s2 += p[i] * p[i];
-      s1 += p[i];
+  const std::ptrdiff_t tail = i;
+  V8 mv[C], c2[C];
+  double mu[C];
+  for (int c = 0; c < C; ++c) {
+    double s2 = sum(sq[c]), s1 = sum(sm[c]);
+    for (std::ptrdiff_t t = tail; t < n; ++t) {
+      s2 += p[c][t] * p[c][t];
+      s1 += p[c][t];
     }
-    ref[j] = s2;
-    const double mu = centre ? s1 / static_cast<double>(n) : 0.0;
-    mean[j] = mu;
-    const V8 mv = splat(mu);
-    V8 c2{};
+    ref[c] = s2;
+    mu[c] = centre ? s1 / static_cast<double>(n) : 0.0;
+    mean[c] = mu[c];
+    mv[c] = splat(mu[c]);
+    c2[c] = V8{};
+  }
+  for (i = 0; i + kLanes <= n; i += kLanes)
+    for (int c = 0; c < C; ++c) {
+      const V8 v = load(p[c] + i) - mv[c];
+      store(p[c] + i, v);
+      c2[c] += v * v;
+    }
+  for (int c = 0; c < C; ++c) {
+    double cn = sum(c2[c]);
+    for (std::ptrdiff_t t = tail; t < n; ++t) {
+      p[c][t] -= mu[c];
+      cn += p[c][t] * p[c][t];
+    }
+    nu[c] = cn;
+  }
+  for (std::ptrdiff_t l = 0; l < k; ++l) {
+    const double* rl = r + l * n;
+    V8 acc[C];
+    for (int c = 0; c < C; ++c) acc[c] = V8{};
     for (i = 0; i + kLanes <= n; i += kLanes) {
-      const V8 v = load(p + i) - mv;
-      store(p + i, v);
-      c2 += v * v;
+      const V8 rv = load(rl + i);
+      for (int c = 0; c < C; ++c) acc[c] += load(p[c] + i) * rv;
     }
-    double cn = sum(c2);
-    for (; i < n; ++i) {
-      p[i] -= mu;
-      cn += p[i] * p[i];
-    }
-    nu[j] = cn;
-    for (std::ptrdiff_t l = 0; l < k; ++l) {
-      const double* rl = r + l * n;
-      V8 acc{};
-      for (i = 0; i + kLanes <= n; i += kLanes) acc += load(p + i) * load(rl + i);
-      double dot = sum(acc);
-      for (; i < n; ++i) dot += p[i] * rl[i];
-      S[j * k + l] = dot;
+    for (int c = 0; c < C; ++c) {
+      double dot = sum(acc[c]);
+      for (std::ptrdiff_t t = tail; t < n; ++t) dot += p[c][t] * rl[t];
+      S[c * k + l] = dot;
     }
   }
 }
 
 NICO_CLONES
+void prepare_candidates(double* columns, std::ptrdiff_t rows, std::ptrdiff_t cols, bool centre, const double* r,
+                        std::ptrdiff_t k, double* ref, double* mean, double* nu, double* S) {
+  const std::ptrdiff_t n = rows;
+  std::ptrdiff_t j = 0;
+  for (; j + 4 <= cols; j += 4)
+    prepare_block<4>(columns + j * n, n, centre, r, k, ref + j, mean + j, nu + j, S + j * k);
+  for (; j < cols; ++j) prepare_block<1>(columns + j * n, n, centre, r, k, ref + j, mean + j, nu + j, S + j * k);
+}
+
+NICO_CLONES
 void mgs_sweep(double* columns, std::ptrdiff_t rows, std::ptrdiff_t stride, std::ptrdiff_t cols, const double* q,
                double inv_nu, double* alpha, double* norm2) {
+  if (cols <= 0) return;
+  const double* last = columns + (cols - 1) * stride;
   std::ptrdiff_t j = 0;
-  for (; j + 2 <= cols; j += 2) sweep_block<2>(columns + j * stride, rows, stride, q, inv_nu, alpha + j, norm2 + j);
-  for (; j < cols; ++j) sweep_block<1>(columns + j * stride, rows, stride, q, inv_nu, alpha + j, norm2 + j);
+  for (; j + 4 <= cols; j += 4)
+    sweep_block<4>(columns + j * stride, rows, stride, q, inv_nu, alpha + j, norm2 + j, last);
+  for (; j + 2 <= cols; j += 2)
+    sweep_block<2>(columns + j * stride, rows, stride, q, inv_nu, alpha + j, norm2 + j, last);
+  for (; j < cols; ++j) sweep_block<1>(columns + j * stride, rows, stride, q, inv_nu, alpha + j, norm2 + j, last);
 }
 
 NICO_CLONES

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -41,6 +42,15 @@ struct Scratch {
   std::vector<double> p, p_raw, a;
 };
 thread_local Scratch scratch;
+
+/// A pointer to `count` doubles in buf, aligned to 64 bytes (a cache line, one AVX-512 vector): the sweep's
+/// vector loads and stores then never straddle two lines whenever N is a multiple of 8.
+double* aligned_doubles(std::vector<double>& buf, std::size_t count) {
+  constexpr std::size_t kSlack = 64 / sizeof(double);
+  if (buf.size() < count + kSlack) buf.resize(count + kSlack);
+  const auto address = reinterpret_cast<std::uintptr_t>(buf.data());
+  return buf.data() + ((64 - address % 64) % 64) / sizeof(double);
+}
 
 /// The stopping test after m centres with training RMSE `rmse`.
 bool below_margin(double rmse, std::int64_t m, OlsCriterion criterion, double k, double margin) {
@@ -96,15 +106,14 @@ Rbfn fit_ols(const RowsRef& X, const RowsRef& Y, const OlsOptions& opt) {
   std::vector<double>& p_buf = keep_raw ? scratch.p : local_p;
   std::vector<double>& raw_buf = keep_raw ? scratch.p_raw : local_raw;
   const auto nn = static_cast<std::size_t>(n) * static_cast<std::size_t>(n);
-  if (p_buf.size() < nn) p_buf.resize(nn);
-  if (keep_raw && raw_buf.size() < nn) raw_buf.resize(nn);
-  Eigen::Map<Eigen::MatrixXd> P(p_buf.data(), n, n);  // column j: the candidate centred at x_j
+  Eigen::Map<Eigen::MatrixXd> P(aligned_doubles(p_buf, nn), n, n);  // column j: the candidate centred at x_j
   {
     const Eigen::MatrixXd coords = X;  // coordinate-major for the kernel
     const double beta = gaussian_scale(opt.spread);
     gaussian_gram(coords.data(), n, X.cols(), beta * beta, P.data());
   }
-  Eigen::Map<Eigen::MatrixXd> P_raw(raw_buf.data(), keep_raw ? n : 0, keep_raw ? n : 0);
+  Eigen::Map<Eigen::MatrixXd> P_raw(keep_raw ? aligned_doubles(raw_buf, nn) : nullptr, keep_raw ? n : 0,
+                                    keep_raw ? n : 0);
   if (keep_raw) P_raw = P;
   const Eigen::RowVectorXd y_mean = Y.colwise().mean();
   Eigen::MatrixXd R(n, k);  // the targets' residual after the chosen regressors
@@ -126,15 +135,20 @@ Rbfn fit_ols(const RowsRef& X, const RowsRef& Y, const OlsOptions& opt) {
 
   std::vector<std::int64_t> perm(static_cast<std::size_t>(n));
   std::iota(perm.begin(), perm.end(), std::int64_t{0});
-  // A (max_m×n, row-major: step m writes one contiguous row); only the rows of the steps taken are touched.
+  // A by sample rather than by slot: A(i, s) = α_i of the candidate centred at x_s (max_m×n, row-major; only the
+  // rows of the steps taken are touched). Slot swaps then leave it alone (a column swap of a row-major matrix
+  // touches one cache line per step taken); the factor is gathered into slot order at the end.
   std::vector<double> local_a;
   std::vector<double>& a_buf = keep_raw ? scratch.a : local_a;
   const auto an = static_cast<std::size_t>(max_m) * static_cast<std::size_t>(n);
-  if (a_buf.size() < an) a_buf.resize(an);
-  Eigen::Map<RowMatrixXd> A(a_buf.data(), max_m, n);
+  Eigen::Map<RowMatrixXd> A(aligned_doubles(a_buf, an), max_m, n);
   Eigen::MatrixXd B(max_m, k);
   Eigen::VectorXd a_u = Eigen::VectorXd::Zero(max_m);
-  Eigen::VectorXd alpha(n), norm2(n);
+  // S(:, j) -= c·α_j of the last step is deferred to the next scan, which reads S(:, j) anyway (the same
+  // arithmetic, one pass over S instead of two; columns dropped there never need it).
+  Eigen::VectorXd pending_alpha(n);
+  Eigen::RowVectorXd pending_c = Eigen::RowVectorXd::Zero(k);
+  bool pending = false;
   Eigen::Index m = 0, active_end = n;
 
   auto swap_slots = [&](Eigen::Index a, Eigen::Index b) {
@@ -143,8 +157,8 @@ Rbfn fit_ols(const RowsRef& X, const RowsRef& Y, const OlsOptions& opt) {
     std::swap(nu[a], nu[b]);
     std::swap(ref[a], ref[b]);
     S.col(a).swap(S.col(b));
+    std::swap(pending_alpha[a], pending_alpha[b]);
     std::swap(perm[static_cast<std::size_t>(a)], perm[static_cast<std::size_t>(b)]);
-    if (m > 0) A.col(a).head(m).swap(A.col(b).head(m));
   };
   // The residual energy of the least-squares fit on the chosen columns plus the bias.
   auto residual_energy = [&]() {
@@ -180,6 +194,8 @@ Rbfn fit_ols(const RowsRef& X, const RowsRef& Y, const OlsOptions& opt) {
         swap_slots(j, --active_end);
         continue;
       }
+      if (pending)
+        for (Eigen::Index l = 0; l < k; ++l) S(l, j) -= pending_c[l] * pending_alpha[j];
       double score = 0.0;
       if (newrb) {
         for (Eigen::Index l = 0; l < k; ++l)
@@ -197,6 +213,7 @@ Rbfn fit_ols(const RowsRef& X, const RowsRef& Y, const OlsOptions& opt) {
       }
       ++j;
     }
+    pending = false;  // every live column is up to date now
     if (best < 0) {
       reason = "candidates_exhausted";
       break;
@@ -208,10 +225,12 @@ Rbfn fit_ols(const RowsRef& X, const RowsRef& Y, const OlsOptions& opt) {
     R.noalias() -= P.col(m) * B.row(m);
     const Eigen::Index rest = active_end - (m + 1);
     if (rest > 0) {
-      mgs_sweep(P.col(m + 1).data(), n, n, rest, P.col(m).data(), 1.0 / nu_q, alpha.data(), norm2.data());
-      nu.segment(m + 1, rest) = norm2.head(rest);
-      A.row(m).segment(m + 1, rest) = alpha.head(rest).transpose();
-      S.middleCols(m + 1, rest).noalias() -= c.transpose() * alpha.head(rest).transpose();
+      // The sweep writes the new norms and the coefficients α_m in place, in slot order.
+      mgs_sweep(P.col(m + 1).data(), n, n, rest, P.col(m).data(), 1.0 / nu_q, &pending_alpha[m + 1], &nu[m + 1]);
+      double* a_row = &A(m, 0);
+      for (Eigen::Index j = m + 1; j < active_end; ++j) a_row[perm[static_cast<std::size_t>(j)]] = pending_alpha[j];
+      pending_c = c;
+      pending = true;
     }
     if (newrb) {
       a_u[m] = P.col(m).dot(u) / nu_q;
@@ -235,8 +254,9 @@ Rbfn fit_ols(const RowsRef& X, const RowsRef& Y, const OlsOptions& opt) {
   info.training_curve = curve;
   info.selected.assign(perm.begin(), perm.begin() + m);
 
-  // H: the raw activations of the chosen centres, N×M.
-  Eigen::MatrixXd H(n, m);
+  // H: the raw activations of the chosen centres, N×M. It goes into P's buffer, which is no longer needed (fresh
+  // allocations of this size are page faults, a large part of the fit past ~250 centres).
+  Eigen::Map<Eigen::MatrixXd> H(P.data(), n, m);
   if (keep_raw) {
     for (Eigen::Index i = 0; i < m; ++i) H.col(i) = P_raw.col(perm[static_cast<std::size_t>(i)]);
   } else {
@@ -247,7 +267,14 @@ Rbfn fit_ols(const RowsRef& X, const RowsRef& Y, const OlsOptions& opt) {
     layer = solve_output_layer(H, Y, opt.ridge);
   } else {
     // Back-substitution through the Gram–Schmidt factor: P_chosen = Q A, so Y ≈ Q B (+ bias) gives W = A⁻¹B.
-    const auto T = A.topLeftCorner(m, m).triangularView<Eigen::UnitUpper>();
+    // The unit upper-triangular factor in slot order (below the diagonal: unused), in P_raw's buffer once H holds
+    // the columns it was needed for.
+    RowMatrixXd local_t;
+    if (!keep_raw) local_t.resize(m, m);
+    Eigen::Map<RowMatrixXd> A_chosen(keep_raw ? P_raw.data() : local_t.data(), m, m);
+    for (Eigen::Index i = 0; i < m; ++i)
+      for (Eigen::Index l = i + 1; l < m; ++l) A_chosen(i, l) = A(i, perm[static_cast<std::size_t>(l)]);
+    const auto T = A_chosen.triangularView<Eigen::UnitUpper>();
     if (newrb) {
       const double nu_u = u.squaredNorm();
       Eigen::RowVectorXd b = Eigen::RowVectorXd::Zero(k);

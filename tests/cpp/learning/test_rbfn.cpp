@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
+#include <vector>
 
 #include "fixtures.hpp"
 #include "nico/learning/rbfn.hpp"
@@ -138,6 +140,68 @@ TEST(Kernel, GramIsSymmetricAndExact) {
       EXPECT_NEAR(out[j * 37 + i], ref, 4e-16 * ref * (1.0 + a));  // a's own rounding is amplified by a
       EXPECT_EQ(out[j * 37 + i], out[i * 37 + j]);
     }
+}
+
+// The sweep and the first pass work on blocks of columns; every column's result must be the one it gets alone
+// (bit for bit: OLS's choices must not depend on where a candidate sits), and match a plain loop to rounding.
+TEST(Kernel, SweepAndPrepareAreColumnwise) {
+  for (const std::ptrdiff_t rows : {37, 40}) {
+    for (const std::ptrdiff_t cols : {0, 1, 2, 3, 4, 5, 6, 7, 9, 13}) {
+      const std::ptrdiff_t stride = rows + 3;
+      const RowMatrixXd src = test::uniform(cols + 1, stride, -1, 1, 5 + static_cast<unsigned>(cols));
+      std::vector<double> block(static_cast<std::size_t>(stride * (cols + 1)));
+      for (std::ptrdiff_t j = 0; j <= cols; ++j)
+        for (std::ptrdiff_t i = 0; i < stride; ++i) block[static_cast<std::size_t>(j * stride + i)] = src(j, i);
+      std::vector<double> q(block.begin() + cols * stride, block.begin() + cols * stride + rows);
+      const double q2 = std::inner_product(q.begin(), q.end(), q.begin(), 0.0);
+      std::vector<double> plain = block, alpha(static_cast<std::size_t>(cols) + 1), norm2(alpha.size());
+      mgs_sweep(block.data(), rows, stride, cols, q.data(), 1.0 / q2, alpha.data(), norm2.data());
+      for (std::ptrdiff_t j = 0; j < cols; ++j) {
+        std::vector<double> one(plain.begin() + j * stride, plain.begin() + j * stride + rows);
+        double a1 = 0.0, n1 = 0.0;
+        mgs_sweep(one.data(), rows, rows, 1, q.data(), 1.0 / q2, &a1, &n1);
+        EXPECT_EQ(alpha[static_cast<std::size_t>(j)], a1);
+        EXPECT_EQ(norm2[static_cast<std::size_t>(j)], n1);
+        double dot = 0.0, nrm = 0.0;
+        for (std::ptrdiff_t i = 0; i < rows; ++i) dot += q[static_cast<std::size_t>(i)] * plain[j * stride + i];
+        const double a = dot / q2;
+        EXPECT_NEAR(alpha[static_cast<std::size_t>(j)], a, 1e-13 * (1.0 + std::abs(a)));
+        for (std::ptrdiff_t i = 0; i < rows; ++i) {
+          const double x = plain[j * stride + i] - a * q[static_cast<std::size_t>(i)];
+          EXPECT_EQ(block[static_cast<std::size_t>(j * stride + i)], one[static_cast<std::size_t>(i)]);
+          EXPECT_NEAR(block[static_cast<std::size_t>(j * stride + i)], x, 1e-13);
+          nrm += x * x;
+        }
+        EXPECT_NEAR(norm2[static_cast<std::size_t>(j)], nrm, 1e-12 * (1.0 + nrm));
+        for (std::ptrdiff_t i = rows; i < stride; ++i)  // the padding between columns is left alone
+          EXPECT_EQ(block[static_cast<std::size_t>(j * stride + i)], plain[static_cast<std::size_t>(j * stride + i)]);
+      }
+      // The first pass: contiguous columns (stride = rows), k = 2 targets, centred.
+      std::vector<double> cand(static_cast<std::size_t>(rows * cols)), r(static_cast<std::size_t>(rows * 2));
+      for (std::ptrdiff_t j = 0; j < cols; ++j)
+        for (std::ptrdiff_t i = 0; i < rows; ++i) cand[static_cast<std::size_t>(j * rows + i)] = src(j, i);
+      for (std::ptrdiff_t i = 0; i < 2 * rows; ++i) r[static_cast<std::size_t>(i)] = std::sin(0.3 * i);
+      const std::vector<double> cand0 = cand;
+      std::vector<double> ref(static_cast<std::size_t>(cols) + 1), mean(ref.size()), nu(ref.size()), S(2 * ref.size());
+      prepare_candidates(cand.data(), rows, cols, true, r.data(), 2, ref.data(), mean.data(), nu.data(), S.data());
+      for (std::ptrdiff_t j = 0; j < cols; ++j) {
+        std::vector<double> one(cand0.begin() + j * rows, cand0.begin() + (j + 1) * rows);
+        double ref1 = 0.0, mean1 = 0.0, nu1 = 0.0, S1[2] = {0.0, 0.0};
+        prepare_candidates(one.data(), rows, 1, true, r.data(), 2, &ref1, &mean1, &nu1, S1);
+        const auto u = static_cast<std::size_t>(j);
+        EXPECT_EQ(ref[u], ref1);
+        EXPECT_EQ(mean[u], mean1);
+        EXPECT_EQ(nu[u], nu1);
+        EXPECT_EQ(S[2 * u], S1[0]);
+        EXPECT_EQ(S[2 * u + 1], S1[1]);
+        double sum = 0.0;
+        for (std::ptrdiff_t i = 0; i < rows; ++i) sum += cand0[static_cast<std::size_t>(j * rows + i)];
+        EXPECT_NEAR(mean[u], sum / static_cast<double>(rows), 1e-15);
+        for (std::ptrdiff_t i = 0; i < rows; ++i)
+          EXPECT_EQ(cand[static_cast<std::size_t>(j * rows + i)], one[static_cast<std::size_t>(i)]);
+      }
+    }
+  }
 }
 
 }  // namespace
