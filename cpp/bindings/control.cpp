@@ -262,7 +262,8 @@ void bind_control(py::module_& m) {
       "_itga",
       [](const py::object& forward, const py::object& jacobian, const Array& theta0, const Array& target,
          double step_size, int max_steps, const py::object& feedback, const std::optional<Array>& lower,
-         const std::optional<Array>& upper, double damping, double tolerance, const py::object& null_space) {
+         const std::optional<Array>& upper, double damping, double tolerance, const py::object& null_space,
+         bool redistribute_at_limits) {
         const Eigen::VectorXd q0 = vector_arg(theta0, "theta0");
         const Eigen::Vector3d xt = point_arg(target, "target");
         const auto f = forward_of(forward, q0.size());
@@ -275,6 +276,7 @@ void bind_control(py::module_& m) {
         o.tolerance = tolerance;
         o.limits = limits_of(lower, upper);
         o.null_space = gradient_of(null_space, q0.size());
+        o.redistribute_at_limits = redistribute_at_limits;
         ReachResult r;
         {
           py::gil_scoped_release release;
@@ -284,7 +286,8 @@ void bind_control(py::module_& m) {
       },
       py::arg("forward"), py::arg("jacobian"), py::arg("theta0"), py::arg("target"), py::arg("step_size"),
       py::arg("max_steps"), py::arg("feedback"), py::arg("lower"), py::arg("upper"), py::arg("damping"),
-      py::arg("tolerance"), py::arg("null_space"), "Table 4.1 ITGA; use nico.itga.");
+      py::arg("tolerance"), py::arg("null_space"), py::arg("redistribute_at_limits") = false,
+      "Table 4.1 ITGA; use nico.itga.");
 
   m.def(
       "_point",

@@ -74,6 +74,7 @@ def itga(
     damping: float = 0.0,
     tolerance: float = 0.0,
     null_space: Callable[[np.ndarray], np.ndarray] | None = None,
+    redistribute_at_limits: bool = False,
 ) -> ReachResult:
     """Reach ``target`` (mm) from ``theta0`` (deg) with the Incremental Trajectory Generation Algorithm.
 
@@ -82,7 +83,9 @@ def itga(
     ``(lower, upper)``); x~ is ``feedback(θ)`` when that returns a position (Eq. 4.13/5.5), else
     ``forward(θ)``. Stops after the first step with α = 1 (``converged``) or after ``max_steps``
     (``converged`` False). ``tolerance`` > 0 keeps taking α = 1 steps until ‖target − x~‖ ≤ tolerance.
-    ``null_space(θ)`` adds (I − J#J)·z (Eq. 4.6; fold gain and sign into z). Non-finite θ0 or target
+    ``null_space(θ)`` adds (I − J#J)·z (Eq. 4.6; fold gain and sign into z). ``redistribute_at_limits``
+    (beyond the thesis) holds a joint the step would push past its limit at the limit and re-solves the
+    rest of Δx over the other joints, so a pinned joint cannot stall the reach. Non-finite θ0 or target
     raise ValueError; a model returning NaN raises RuntimeError.
     """
     theta0 = _vector(theta0, "theta0")
@@ -100,6 +103,7 @@ def itga(
         float(damping),
         float(tolerance),
         null_space,
+        bool(redistribute_at_limits),
     )
 
 

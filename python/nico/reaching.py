@@ -85,8 +85,11 @@ def reach(
     feedback: Callable | None = None,
     tolerance: float = 0.0,
     max_steps: int = 300,
+    redistribute_at_limits: bool = True,
 ) -> control.ReachResult:
-    """One ITGA reach from the mid-range posture (joint limits clamped)."""
+    """One ITGA reach from the mid-range posture. A joint the step would push past its limit is held there
+    and the others take up the rest of the step (``redistribute_at_limits``, beyond Table 4.1's plain
+    clamp, which let one of 100 targets stall 87 mm short)."""
     forward, jacobian = variant_functions(variant, net, arm)
     return control.itga(
         forward,
@@ -98,6 +101,7 @@ def reach(
         feedback=feedback,
         joint_limits=arm.limits_deg,
         tolerance=tolerance,
+        redistribute_at_limits=redistribute_at_limits,
     )
 
 
@@ -143,6 +147,7 @@ def protocol_4_3(
         feedback=analytic_feedback(arm, fine_rig),
         joint_limits=arm.limits_deg,
         tolerance=tolerance,
+        redistribute_at_limits=True,
     )
     return coarse, fine
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "nico/control/pseudo_inverse.hpp"
 
@@ -91,9 +92,47 @@ double step_towards(const Eigen::Vector3d& target, const Eigen::Vector3d& x, dou
   return alpha;
 }
 
+/// Δθ solving J Δθ = Δx with every joint the step would push past a limit pinned at that limit and the
+/// remainder of Δx re-solved over the joints still free; at most one pass per joint.
+Eigen::VectorXd limited_solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& theta, const Eigen::Vector3d& dx,
+                              const ItgaOptions& options) {
+  const auto d = theta.size();
+  const JointLimits& lim = options.limits;
+  Eigen::VectorXd dtheta = Eigen::VectorXd::Zero(d);
+  std::vector<bool> pinned(static_cast<std::size_t>(d), false);
+  for (Eigen::Index pass = 0; pass <= d; ++pass) {
+    std::vector<Eigen::Index> free;
+    for (Eigen::Index j = 0; j < d; ++j)
+      if (!pinned[static_cast<std::size_t>(j)]) free.push_back(j);
+    if (free.empty()) break;
+    Eigen::MatrixXd Jf(3, static_cast<Eigen::Index>(free.size()));
+    Eigen::Vector3d rest = dx;
+    for (Eigen::Index j = 0; j < d; ++j)
+      if (pinned[static_cast<std::size_t>(j)]) rest -= J.col(j) * dtheta[j];
+    for (std::size_t k = 0; k < free.size(); ++k) Jf.col(static_cast<Eigen::Index>(k)) = J.col(free[k]);
+    const Eigen::VectorXd step = pinv_solve(Jf, rest, options.damping);
+    bool newly_pinned = false;
+    for (std::size_t k = 0; k < free.size(); ++k) {
+      const Eigen::Index j = free[k];
+      dtheta[j] = step[static_cast<Eigen::Index>(k)];
+      const double next = theta[j] + dtheta[j];
+      if (lim.lower.size() && next < lim.lower[j]) {
+        dtheta[j] = lim.lower[j] - theta[j];
+        pinned[static_cast<std::size_t>(j)] = newly_pinned = true;
+      } else if (lim.upper.size() && next > lim.upper[j]) {
+        dtheta[j] = lim.upper[j] - theta[j];
+        pinned[static_cast<std::size_t>(j)] = newly_pinned = true;
+      }
+    }
+    if (!newly_pinned) break;
+  }
+  return dtheta;
+}
+
 Eigen::VectorXd reach_update(const Eigen::MatrixXd& J, const Eigen::VectorXd& theta, const Eigen::Vector3d& dx,
                              const ItgaOptions& options) {
-  Eigen::VectorXd dtheta = pinv_solve(J, dx, options.damping);
+  Eigen::VectorXd dtheta =
+      options.redistribute_at_limits ? limited_solve(J, theta, dx, options) : pinv_solve(J, dx, options.damping);
   if (options.null_space) {
     const Eigen::VectorXd z = options.null_space(theta);
     if (z.size() != theta.size() || !z.allFinite())

@@ -35,6 +35,10 @@ struct ItgaOptions {
   /// ‖xtarget − x̃‖ ≤ tolerance (mm); converged then means the tolerance was met.
   double tolerance = 0.0;
   JointLimits limits;  ///< θ is clamped into them after every step (θstart must lie within them)
+  /// Beyond Table 4.1: a joint the step would take past its limit is held at the limit and the rest of Δx
+  /// is re-solved over the other joints (repeatedly), instead of losing that part of the step to the clamp.
+  /// Without it a joint pinned at a limit can stall the whole reach.
+  bool redistribute_at_limits = false;
   /// Eq. 4.6 option: θ ← θ + J#Δx + (I − J#J) z(θ); the caller folds the gain and the sign of ∇H into z.
   GradientFn null_space;
 };

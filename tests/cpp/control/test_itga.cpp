@@ -108,6 +108,33 @@ TEST(Itga, JointLimitsAreRespected) {
   }
 }
 
+TEST(Itga, RedistributingAtTheLimitsReachesWhatTheClampStalls) {
+  const Arm arm;
+  ItgaOptions o;
+  o.limits = Arm::limits();
+  o.limits.lower(2) = -5.0;  // a humeral rotation that pins early
+  o.limits.upper(2) = 5.0;
+  o.step_size = 2.0;
+  o.tolerance = 0.1;
+  o.max_steps = 600;
+  std::mt19937 rng(9);
+  int clamp_reached = 0, redistributed_reached = 0;
+  for (int k = 0; k < 40; ++k) {
+    const Eigen::Vector3d t = arm.forward(test::random_posture(rng, o.limits.lower, o.limits.upper));
+    const Eigen::Vector4d start(30, 35, 0, 60);
+    ItgaOptions plain = o, shared = o;
+    shared.redistribute_at_limits = true;
+    clamp_reached += itga(arm.f(), arm.J(), start, t, plain).converged;
+    const ReachResult r = itga(arm.f(), arm.J(), start, t, shared);
+    redistributed_reached += r.converged;
+    for (Eigen::Index i = 0; i < r.path.rows(); ++i) {
+      EXPECT_TRUE((r.path.row(i).transpose().array() >= o.limits.lower.array()).all());
+      EXPECT_TRUE((r.path.row(i).transpose().array() <= o.limits.upper.array()).all());
+    }
+  }
+  EXPECT_GT(redistributed_reached, clamp_reached);  // 34 against 32 of 40 with this seed
+}
+
 TEST(Itga, UnreachableTargetIsNotConvergedAndNeverNan) {
   const Arm arm;
   ItgaOptions o;
