@@ -15,7 +15,7 @@ from pathlib import Path
 
 from nico import calibration as calib
 from nico import camera_calibration as cc
-from nico import reach_experiment, reachability, reaching, vision
+from nico import joint_attention, reach_experiment, reachability, reaching, vision
 from nico.babbling import BabbleConfig, BabbleDataset, Babbler, simulated_robot
 from nico.kinematics import ArmKinematics
 from nico.learning import Rbfn
@@ -56,6 +56,7 @@ class Development:
         self.robot = None
         self.results: dict[str, dict] = {}
         self.model: reaching.ForwardModel | None = None
+        self.attention_seeds = 1 if config.quick else 3
 
     def stage_dir(self, stage: str) -> Path:
         path = self.folder / stage
@@ -215,4 +216,10 @@ class Development:
         return {**reach_experiment.headline_metrics(tests, config), "tests": tests}
 
     def _joint_attention(self) -> dict:
-        return {"status": "not implemented yet (issue 7): no caregiver model or head-pose learner exists"}
+        self.say("joint_attention", "pointing to five simulated caregivers, learning where they look")
+        seeds = [self.config.seed + k for k in range(self.attention_seeds)]
+        variants = ["thesis", "eye_cue"] if self.requested.quick else None
+        result = joint_attention.experiment(seeds, variants)
+        joint_attention.delay_figure(result["delays"], self.stage_dir("joint_attention") / "social_delay.png")
+        m = result["metrics"]
+        return {**m, "sim_s": 60.0 * m["sim_minutes_per_100_samples"], "samples": 100}

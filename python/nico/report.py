@@ -53,9 +53,21 @@ STAGE_ROWS = {
             ("reachability_accuracy", "reachable-or-not classifier, test accuracy", "proposed (§5.2)"),
         ],
     ),
-    "joint_attention": ("Joint attention with a simulated caregiver (Ch. 6)", []),
+    "joint_attention": (
+        "Joint attention: pointing, a simulated caregiver's response, head pose -> object (Ch. 6; "
+        "head pose from the noisy-truth estimator)",
+        [
+            ("same_subject_rate", "same subject (80 train / 20 test)", "0.95"),
+            ("cross_subject_rate", "across subjects", "0.62"),
+            ("mixed_rate", "mixed, five subjects", "0.85"),
+            ("eye_cue_cross_subject_rate", "across subjects with the eye cue (beyond the thesis)", "-"),
+            ("social_delay_mean_s", "social delay, mean [s]", "2.08"),
+            ("social_delay_sd_s", "social delay, sd [s]", "0.67"),
+            ("sim_minutes_per_100_samples", "simulated minutes per 100 samples", "< 30"),
+        ],
+    ),
 }
-FIGURES = {"train": ["knee.png"], "reach": ["reach_errors.png"]}
+FIGURES = {"train": ["knee.png"], "reach": ["reach_errors.png"], "joint_attention": ["social_delay.png"]}
 
 
 def _fmt(value) -> str:

@@ -1,0 +1,75 @@
+"""Joint attention (issue 7, first part): the caregiver model, the social delay as §6.3.1 measures it, the
+noisy-truth head-pose estimator and the RBFN learner under the §6.3.2 protocols."""
+
+import numpy as np
+import pytest
+from nico import caregiver as cg
+from nico import joint_attention as ja
+
+
+def test_five_distinct_subjects_and_a_response_that_looks_at_the_object():
+    assert len(cg.SUBJECTS) >= 5
+    assert len({(s.settle_mean_s, s.head_share) for s in cg.SUBJECTS.values()}) == len(cg.SUBJECTS)
+    response = cg.Caregiver(cg.SUBJECTS["ada"], seed=1).respond("LL")
+    gaze = cg.direction_to(cg.OBJECTS_MM[response.looked_at])
+    assert np.allclose(response.head(-5.0)[0], cg.REFERENCE_POSE)  # looking at the robot before
+    resting = response.head(response.settle_s + 0.5 * response.dwell_s)[0]
+    assert np.allclose(np.linalg.norm(resting), 1.0)
+    # The head turns part of the way; the eyes finish the shift.
+    turned = np.degrees(np.arccos(resting @ cg.REFERENCE_POSE))
+    full = np.degrees(np.arccos(gaze @ cg.REFERENCE_POSE))
+    assert 0.5 * full < turned < full
+    assert np.allclose(response.gaze(response.settle_s)[0], gaze, atol=1e-9)
+    assert np.allclose(
+        response.head(response.settle_s + response.dwell_s + response.turn_s + 0.1)[0], cg.REFERENCE_POSE
+    )
+
+
+def test_noisy_truth_estimator_has_its_documented_error():
+    rng = np.random.default_rng(0)
+    truth = np.tile(cg.direction_to(cg.OBJECTS_MM["M"]), (4000, 1))
+    measured = ja.noisy(truth, 1.5, rng)
+    per_axis = ja.pose_angles(measured) - ja.pose_angles(truth)
+    assert np.std(per_axis, axis=0) == pytest.approx([1.5, 1.5], rel=0.1)
+    assert np.abs(per_axis.mean(axis=0)).max() < 0.1
+
+
+def test_social_delays_as_the_thesis_measures_them():
+    delays = ja.social_delays(ja.AttentionConfig(), seed=0, per_subject=40)
+    assert delays["mean_s"] == pytest.approx(2.08, abs=0.3)
+    assert delays["sd_s"] == pytest.approx(0.67, abs=0.2)
+    # The filtered curve's minimum comes after the true settling, by about half the filter's width.
+    assert 0.3 < delays["mean_s"] - delays["true_mean_s"] < 1.2
+    assert delays["sim_minutes_per_100"] < 30.0
+
+
+def test_a_consistent_subject_is_learned_almost_perfectly():
+    config = ja.AttentionConfig(pose_noise_deg=0.5)
+    rate = ja.recognition_rate(ja.collect("dan", 80, config, 3), ja.tests("dan", 20, config, 3), config)
+    assert rate >= 0.9
+
+
+def test_protocols_and_the_eye_cue_across_subjects():
+    result = ja.experiment([0], ["thesis", "eye_cue"])["metrics"]
+    assert result["same_subject_rate"] >= 0.8
+    assert result["mixed_rate"] >= 0.75
+    assert result["cross_subject_rate"] < result["same_subject_rate"]  # subjects differ
+    assert result["eye_cue_cross_subject_rate"] > result["cross_subject_rate"]
+
+
+def test_the_learner_picks_its_spread_and_margin_by_cross_validation():
+    config = ja.AttentionConfig()
+    episodes = ja.collect("cleo", 60, config, 5)
+    learner = ja.AttentionLearner(
+        ja.training_inputs(episodes, config), [e.pointed_at for e in episodes], config
+    )
+    assert learner.spread in config.spreads_deg and learner.margin in config.margins_mm
+    assert 0.5 < learner.cv_accuracy <= 1.0
+    assert set(learner.answer(ja.training_inputs(episodes, config))) <= set(ja.OBJECT_NAMES)
+
+
+@pytest.mark.slow
+def test_issue_7_rates_over_seeds():
+    result = ja.experiment([0, 1, 2, 3, 4])["metrics"]
+    assert result["mixed_rate"] >= 0.85
+    assert result["variants"]["eye_cue"]["same_subject"]["mean"] >= 0.95
