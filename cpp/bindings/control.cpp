@@ -178,7 +178,8 @@ void bind_reach_controller(py::module_& m) {
       .def(py::init([](const py::object& forward, const py::object& jacobian, const std::optional<Array>& lower,
                        const std::optional<Array>& upper, std::optional<Eigen::Index> num_joints, double step_size,
                        int max_steps, double damping, double tolerance, const py::object& null_space, bool pointing,
-                       double kappa_threshold, std::vector<int> elbow_columns, bool latch, double min_progress) {
+                       double kappa_threshold, std::vector<int> elbow_columns, bool latch, double min_progress,
+                         bool redistribute_at_limits) {
              control::ReachControllerOptions o;
              o.itga.limits = limits_of(lower, upper);
              const Eigen::Index d = joints_of(num_joints, o.itga.limits, forward, jacobian);
@@ -187,6 +188,7 @@ void bind_reach_controller(py::module_& m) {
              o.itga.damping = damping;
              o.itga.tolerance = tolerance;
              o.itga.null_space = gradient_of(null_space, d);
+             o.itga.redistribute_at_limits = redistribute_at_limits;
              if (pointing) {
                o.pointing = control::TruncationOptions{};
                o.pointing->kappa_threshold = kappa_threshold;
@@ -199,7 +201,7 @@ void bind_reach_controller(py::module_& m) {
            py::arg("forward"), py::arg("jacobian"), py::arg("lower"), py::arg("upper"), py::arg("num_joints"),
            py::arg("step_size"), py::arg("max_steps"), py::arg("damping"), py::arg("tolerance"), py::arg("null_space"),
            py::arg("pointing"), py::arg("kappa_threshold"), py::arg("elbow_columns"), py::arg("latch"),
-           py::arg("min_progress"), py::keep_alive<1, 2>(),  // an Rbfn's fast path holds a pointer to it
+           py::arg("min_progress"), py::arg("redistribute_at_limits") = false, py::keep_alive<1, 2>(),  // an Rbfn's fast path holds a pointer to it
            py::keep_alive<1, 3>())
       .def(
           "set_target", [](ReachController& c, const Array& target) { c.set_target(point_arg(target, "target")); },

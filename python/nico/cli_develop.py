@@ -25,8 +25,9 @@ def develop(
 ) -> None:
     """The development of thesis Ch. 3–6 on the simulated Nico, in process: calibrate the encoders, calibrate
     the cameras, babble 400 samples, learn the forward model (knee margin), test reaching, test pointing, then
-    joint attention with five simulated caregivers (noisy-truth head pose). Every stage saves its results under --out/<stage>/ as it ends, so
-    Ctrl-C keeps the finished stages and --from resumes. Writes report.md and report.html."""
+    joint attention with five simulated caregivers (noisy-truth head pose). Every stage saves its results
+    under --out/<stage>/ as it ends, so Ctrl-C keeps the finished stages and --from resumes. Writes
+    report.md and report.html."""
     from rich.console import Console
 
     from nico import report

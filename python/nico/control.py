@@ -190,6 +190,7 @@ class ReachController(_CoreReachController):
         elbow_columns: Sequence[int] = (2, 3),
         latch: bool = True,
         min_progress: float = 1e-3,
+        redistribute_at_limits: bool = False,
     ) -> None:
         rows = None if joint_limits is None else len(joint_limits)
         lower, upper = _limits(joint_limits, rows)
@@ -209,4 +210,5 @@ class ReachController(_CoreReachController):
             [int(c) for c in elbow_columns],
             bool(latch),
             float(min_progress),
+            bool(redistribute_at_limits),
         )

@@ -13,12 +13,15 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
+import numpy as np
+
 from nico import calibration as calib
 from nico import camera_calibration as cc
 from nico import joint_attention, reach_experiment, reachability, reaching, vision
 from nico.babbling import BabbleConfig, BabbleDataset, Babbler, simulated_robot
 from nico.kinematics import ArmKinematics
 from nico.learning import Rbfn
+from nico.robot_reach import RobotReacher, target_positions
 
 STAGES = ("calibrate", "cameras", "babble", "train", "reach", "point", "joint_attention")
 
@@ -194,7 +197,41 @@ class Development:
             lambda s: self.say("reach", s),
         )
         reach_experiment.errors_figure(tests, self.stage_dir("reach") / "reach_errors.png")
-        return {**reach_experiment.headline_metrics(tests, config), "targets": config.targets, "tests": tests}
+        tests["on_robot"] = self._reach_on_robot(config)
+        return {
+            **reach_experiment.headline_metrics(tests, config),
+            "robot_reach_mean_error_mm": tests["on_robot"]["mean_mm"],
+            "targets": config.targets,
+            "tests": tests,
+        }
+
+    def _reach_on_robot(self, config: reach_experiment.ReachConfig) -> dict:
+        """§4.3 on the simulated robot: motors follow the ReachController, cameras see target and hand."""
+        if self.robot is None or not self.robot.calibrated:
+            self.robot = Babbler(
+                self._babble_config()
+            ).robot  # powers on, calibrates, takes the babble posture
+        sim_before = self.robot.sim.time
+        reacher = RobotReacher(self.robot, self._forward_model().net)
+        arm = ArmKinematics()
+        rig = vision.peripheral_rig_from_model(320, 240)
+        count = max(3, config.targets // 10)
+        _, postures = reaching.visible_targets(
+            arm, rig, count, np.random.default_rng(config.seed + 4), border_margin_px=30.0
+        )
+        results = []
+        for k, world_target in enumerate(target_positions(arm, postures)):
+            self.say("reach", f"on the robot: target {k + 1}/{count}")
+            results.append(reacher.reach(world_target))
+        errors = np.array([r["error_mm"] for r in results if r["seen"]])
+        return {
+            "targets": count,
+            "seen": int(len(errors)),
+            "mean_mm": float(errors.mean()) if len(errors) else float("nan"),
+            "max_mm": float(errors.max()) if len(errors) else float("nan"),
+            "mean_ticks": float(np.mean([r["ticks"] for r in results if r["seen"]])) if len(errors) else 0.0,
+            "sim_s": self.robot.sim.time - sim_before,
+        }
 
     def _point(self) -> dict:
         self.say("point", "pointing at out-of-reach targets")

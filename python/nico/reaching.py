@@ -60,15 +60,21 @@ def variant_functions(name: str, net: learning.Rbfn, arm: ArmKinematics) -> tupl
 
 
 def visible_targets(
-    arm: ArmKinematics, rig: vision.StereoRig, count: int, rng: np.random.Generator
+    arm: ArmKinematics,
+    rig: vision.StereoRig,
+    count: int,
+    rng: np.random.Generator,
+    border_margin_px: float = 0.0,
 ) -> tuple[np.ndarray, np.ndarray]:
     """``count`` reachable targets [mm]: the ball at random postures in the joint ranges, kept when both
-    cameras would see it (so they lie where babbling could learn). Returns (targets, postures [deg])."""
+    cameras would see its centre at least ``border_margin_px`` inside the image (so they lie where babbling
+    could learn). Returns (targets, postures [deg])."""
     targets, postures = [], []
     for _ in range(1000 * count):
         theta = arm.random_posture_deg(rng)
         x = arm(theta)
-        if vision.perceive_point(rig, x, vision.AnalyticOptions(quantise=False)).visible:
+        options = vision.AnalyticOptions(quantise=False, border_margin_px=border_margin_px)
+        if vision.perceive_point(rig, x, options).visible:
             targets.append(x)
             postures.append(theta)
             if len(targets) == count:

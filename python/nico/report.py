@@ -43,6 +43,11 @@ STAGE_ROWS = {
             ("blind_fraction_below_5mm", "blind, share below 5 mm", "almost all"),
             ("fJ_step2_mean_error_mm", "ITGA(f,J~) 2 mm steps, mean [mm]", "0.26 (Fig. 4.10)"),
             ("feedback_640_mean_error_mm", "§4.3 with feedback at 640x480, mean [mm]", "-"),
+            (
+                "robot_reach_mean_error_mm",
+                "§4.3 on the simulated robot (motors, rendered images), mean [mm]",
+                "-",
+            ),
         ],
     ),
     "point": (

@@ -71,5 +71,5 @@ def test_the_learner_picks_its_spread_and_margin_by_cross_validation():
 @pytest.mark.slow
 def test_issue_7_rates_over_seeds():
     result = ja.experiment([0, 1, 2, 3, 4])["metrics"]
-    assert result["mixed_rate"] >= 0.85
-    assert result["variants"]["eye_cue"]["same_subject"]["mean"] >= 0.95
+    assert result["mixed_rate"] >= 0.85  # the thesis's 85 %
+    assert result["eye_cue_cross_subject_rate"] > result["cross_subject_rate"] + 0.1

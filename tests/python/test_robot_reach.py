@@ -1,0 +1,45 @@
+"""§4.3 on the simulated robot itself: the C++ ReachController lock-step with the motors, the target and the
+hand seen in rendered images."""
+
+import numpy as np
+import pytest
+from nico import reaching, vision
+from nico.babbling import BabbleConfig, Babbler
+from nico.kinematics import ArmKinematics
+from nico.robot_reach import RobotReacher, target_positions
+
+
+@pytest.fixture(scope="module")
+def reacher():
+    babbler = Babbler(BabbleConfig(samples=300, perception="analytic", seed=11))
+    data = babbler.run()
+    model = reaching.train_forward_model(data.theta_deg, data.x_mm)
+    return RobotReacher(babbler.robot, model.net)
+
+
+def test_the_robot_reaches_seen_targets_with_visual_feedback(reacher):
+    arm = ArmKinematics()
+    # Whole in both views: the centre well inside the images.
+    _, postures = reaching.visible_targets(
+        arm, vision.peripheral_rig_from_model(320, 240), 4, np.random.default_rng(5), border_margin_px=30.0
+    )
+    results = [reacher.reach(p) for p in target_positions(arm, postures)]
+    seen = [r for r in results if r["seen"]]
+    assert len(seen) >= 3
+    errors = np.array([r["error_mm"] for r in seen])
+    assert np.median(errors) < 5.0
+    assert all(r["feedback_ticks"] > 0 for r in seen)
+    # The joints stayed within their ranges the whole time.
+    theta = reacher.theta_deg()
+    assert np.all(theta >= reacher.limits[:, 0] - 1.0) and np.all(theta <= reacher.limits[:, 1] + 1.0)
+
+
+def test_a_target_out_of_view_is_reported_not_reached(reacher):
+    assert reacher.reach(np.array([0.0, 2.0, 0.5])) == {"seen": False}
+
+
+def test_an_uncalibrated_robot_is_refused():
+    from nico.robot import Robot
+
+    with pytest.raises(ValueError, match="calibrated"):
+        RobotReacher(Robot.simulated(), None)
