@@ -87,7 +87,9 @@ def pointing_tests(model: reaching.ForwardModel, config: ReachConfig) -> dict:
     """§5.2: the final angle to the shoulder-target line at out-of-reach targets, blind and with feedback."""
     arm = ArmKinematics()
     fine_rig = vision.peripheral_rig_from_model(config.feedback_width, config.feedback_width * 3 // 4)
-    far = reaching.pointing_targets(arm, config.pointing_targets, np.random.default_rng(config.seed + 1))
+    far = reaching.pointing_targets(
+        arm, fine_rig, config.pointing_targets, np.random.default_rng(config.seed + 1)
+    )
     pointing = {}
     for name, feedback in (("blind", None), ("feedback", reaching.analytic_feedback(arm, fine_rig))):
         angles = [

@@ -173,18 +173,24 @@ def path_curvature(path_mm: np.ndarray) -> float:
     return float(deviation.max() / length)
 
 
-def pointing_targets(arm: ArmKinematics, count: int, rng: np.random.Generator) -> np.ndarray:
-    """Out-of-reach targets [mm]: 400–700 mm from the shoulder, in front of the robot, within the cameras'
-    cone (objects across a table, as in Ch. 6)."""
+def pointing_targets(
+    arm: ArmKinematics, rig: vision.StereoRig, count: int, rng: np.random.Generator
+) -> np.ndarray:
+    """Out-of-reach targets the arm can point at [mm]: on the line from the shoulder through the hand of a
+    random near-straight arm (shoulder joints anywhere in their ranges), 400–700 mm from the shoulder, and
+    seen by both cameras (as the objects across a table of Ch. 6 are)."""
     shoulder = arm.shoulder_mm()
     targets = []
-    while len(targets) < count:
-        direction = rng.normal(size=3)
-        direction /= np.linalg.norm(direction)
-        target = shoulder + rng.uniform(400.0, 700.0) * direction
-        if target[2] > 150.0 and abs(target[0]) < 0.6 * target[2] and abs(target[1]) < 0.45 * target[2]:
+    for _ in range(10000 * count):
+        theta = arm.random_posture_deg(rng)
+        theta[2:] = [rng.uniform(0.0, 20.0), 0.0, 0.0, 0.0]  # elbow nearly straight, wrist neutral
+        direction = arm(theta) - shoulder
+        target = shoulder + rng.uniform(400.0, 700.0) * direction / np.linalg.norm(direction)
+        if vision.perceive_point(rig, target, vision.AnalyticOptions(quantise=False)).visible:
             targets.append(target)
-    return np.array(targets)
+            if len(targets) == count:
+                return np.array(targets)
+    raise RuntimeError(f"found only {len(targets)} pointing targets of {count}")
 
 
 def point_at(
