@@ -85,13 +85,7 @@ void ReachNode::reject(const std::string& why) {
 }
 
 bool ReachNode::fresh(runtime::FreshnessCheck& check, int64_t utime) {
-  const auto verdict = check.check(utime, runtime::now_utime());
-  if (verdict == runtime::Freshness::kFresh) return true;
-  if (verdict == runtime::Freshness::kStale) ++counters_.stale;
-  if (verdict == runtime::Freshness::kOutOfOrder) ++counters_.out_of_order;
-  if (verdict == runtime::Freshness::kFromFuture) ++counters_.from_future;
-  last_error_ = std::string("rejected a message: ") + runtime::to_string(verdict);
-  return false;
+  return runtime::admit(check, utime, counters_, last_error_);
 }
 
 void ReachNode::on_joint_state(const std::vector<uint8_t>& bytes) {

@@ -33,14 +33,11 @@ struct ReachNodeOptions {
 };
 
 /// What the node has received and done, by outcome.
-struct ReachNodeCounters {
+struct ReachNodeCounters : runtime::RejectionCounts {
   int64_t joint_states = 0, targets = 0, hands = 0, stereo_pairs = 0;  ///< accepted messages
   int64_t hands_seen = 0;        ///< stereo pairs in which the hand ball was triangulated
   int64_t commands = 0;          ///< joint commands published
   int64_t rejected_targets = 0;  ///< non-finite targets
-  int64_t stale = 0;             ///< rejected: older than max_age
-  int64_t out_of_order = 0;      ///< rejected: older than one already accepted
-  int64_t from_future = 0;       ///< rejected: stamped ahead of the clock
   int64_t invalid = 0;           ///< rejected: malformed, uncalibrated, missing joints, wrong frame size
   int64_t watchdog_trips = 0;    ///< times the joint state went quiet and the node began holding
   int64_t stale_messages() const { return stale + out_of_order + from_future; }

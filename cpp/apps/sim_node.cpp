@@ -54,13 +54,7 @@ void SimNode::reject(const std::string& why) {
 }
 
 bool SimNode::fresh(runtime::FreshnessCheck& check, int64_t utime) {
-  const auto verdict = check.check(utime, runtime::now_utime());
-  if (verdict == runtime::Freshness::kFresh) return true;
-  if (verdict == runtime::Freshness::kStale) ++counters_.stale;
-  if (verdict == runtime::Freshness::kOutOfOrder) ++counters_.out_of_order;
-  if (verdict == runtime::Freshness::kFromFuture) ++counters_.from_future;
-  last_error_ = std::string("rejected a message: ") + runtime::to_string(verdict);
-  return false;
+  return runtime::admit(check, utime, counters_, last_error_);
 }
 
 void SimNode::on_motor_command(const std::vector<uint8_t>& bytes) {

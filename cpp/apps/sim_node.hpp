@@ -22,15 +22,12 @@ struct SimNodeOptions {
 };
 
 /// What the node has received, by outcome.
-struct SimNodeCounters {
+struct SimNodeCounters : runtime::RejectionCounts {
   int64_t motor_commands = 0;
   int64_t joint_commands = 0;
   int64_t scene_commands = 0;
   int64_t calibrations = 0;
-  int64_t stale = 0;         ///< rejected: older than max_age
-  int64_t out_of_order = 0;  ///< rejected: older than one already applied
-  int64_t from_future = 0;   ///< rejected: stamped ahead of the clock
-  int64_t invalid = 0;       ///< rejected: malformed, unknown joint or body, or not calibrated yet
+  int64_t invalid = 0;  ///< rejected: malformed, unknown joint or body, or not calibrated yet
   int64_t rejected() const { return stale + out_of_order + from_future + invalid; }
 };
 

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "nico/runtime/clock.hpp"
+
 namespace nico::runtime {
 
 const char* to_string(Freshness verdict) {
@@ -39,6 +41,16 @@ Freshness FreshnessCheck::check(int64_t utime, int64_t now_utime) {
   newest_ = utime;
   ++accepted_;
   return Freshness::kFresh;
+}
+
+bool admit(FreshnessCheck& check, int64_t utime, RejectionCounts& counts, std::string& why) {
+  const Freshness verdict = check.check(utime, now_utime());
+  if (verdict == Freshness::kFresh) return true;
+  if (verdict == Freshness::kStale) ++counts.stale;
+  if (verdict == Freshness::kOutOfOrder) ++counts.out_of_order;
+  if (verdict == Freshness::kFromFuture) ++counts.from_future;
+  why = std::string("rejected a message: ") + to_string(verdict);
+  return false;
 }
 
 }  // namespace nico::runtime

@@ -3,6 +3,7 @@
 /// utime so that data of different times is never mixed. One check per channel.
 
 #include <cstdint>
+#include <string>
 
 namespace nico::runtime {
 
@@ -37,5 +38,16 @@ class FreshnessCheck {
   int64_t newest_ = -1;
   int64_t accepted_ = 0, stale_ = 0, out_of_order_ = 0, from_future_ = 0;
 };
+
+/// A node's count of the messages its freshness checks rejected, by reason (all channels together).
+struct RejectionCounts {
+  int64_t stale = 0;         ///< rejected: older than max_age
+  int64_t out_of_order = 0;  ///< rejected: older than one already accepted
+  int64_t from_future = 0;   ///< rejected: stamped ahead of the clock
+};
+
+/// check(utime, now) on behalf of a node: true when fresh; otherwise counts the reason in `counts` and
+/// sets `why` to "rejected a message: <reason>".
+bool admit(FreshnessCheck& check, int64_t utime, RejectionCounts& counts, std::string& why);
 
 }  // namespace nico::runtime
