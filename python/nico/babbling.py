@@ -22,14 +22,13 @@ import numpy as np
 
 from nico import vision
 from nico._core import GyroIntegrator, sim
-from nico.kinematics import ARM_JOINTS, EYE_CAMERA, HAND_SITE, NECK_JOINTS, eye_from_world, to_eye_mm
+from nico.kinematics import ARM_JOINTS, HAND_SITE, NECK_JOINTS, PERIPHERAL_CAMERAS, eye_from_world, to_eye_mm
 from nico.paths import scene_path
 from nico.robot import Robot
 
 DATASET_FORMAT = "nico-babble"
 DATASET_VERSION = 1
 PERCEPTION_MODES = ("rendered", "analytic")
-PERIPHERAL = (EYE_CAMERA, "right_eye_peripheral")
 
 
 class DatasetError(ValueError):
@@ -174,13 +173,8 @@ class Babbler:
         config.validate()
         self.config = config
         self.rng = np.random.default_rng(config.seed)
-        self.robot = robot or simulated_robot(config)
-        if self.robot.sim is None:
-            raise ValueError("babbling needs a simulated robot (its cameras are rendered)")
-        if not self.robot.calibrated:
-            self.robot.calibrate()
+        self.robot = ready_robot(config, robot)
         self.world = self.robot.sim.world
-        self._go_to_keyframe(config.keyframe)
         self.rig = (
             vision.load_stereo_yaml(config.camera_yaml).scaled_to(config.width, config.height)
             if config.camera_yaml
@@ -199,26 +193,6 @@ class Babbler:
         world_from_imu = quaternion_matrix(self.robot.sim.truth.body_pose("head").quaternion)
         self.eye_in_imu = world_from_imu.T @ self.start_eye_from_world[:3, :3].T / 1000.0
         self.ranges = {j.name: (j.range_min, j.range_max) for j in self.world.joints}
-
-    def _go_to_keyframe(self, name: str) -> None:
-        """Servo every joint to the model keyframe's posture and wait for it to settle."""
-        model = sim.World(str(scene_path(self.config.scene)))
-        model.reset_to_keyframe(name)
-        self.robot.command_positions(dict(zip(model.joint_names, model.joint_positions, strict=True)))
-        self._settle()
-
-    def _settle(self, on_tick: Callable[[], None] | None = None) -> None:
-        """Tick until no joint's encoder changes by more than settle_deg in one tick (or settle_ticks)."""
-        previous = self.robot.joint_positions()
-        for tick in range(self.config.settle_ticks):
-            self.robot.tick()
-            if on_tick:
-                on_tick()
-            q = self.robot.joint_positions()
-            change = np.degrees(np.abs(q - previous)).max()
-            previous = q
-            if tick > 0 and change <= self.config.settle_deg:
-                return
 
     def _measured(self, joints: Sequence[str]) -> np.ndarray:
         q = self.robot.joint_positions()
@@ -246,7 +220,7 @@ class Babbler:
             # The robot knows when it moves its neck: integrate from the command until the move settles.
             self.gyro.update(sample.utime, np.asarray(sample.angular_velocity), integrate=bool(neck))
 
-        self._settle(integrate_gyro)
+        settle(self.robot, self.config, integrate_gyro)
 
     def _perceive(self, truth_mm: np.ndarray) -> np.ndarray | None:
         if self.renderer is None:
@@ -255,7 +229,7 @@ class Babbler:
         if not self._may_be_seen(truth_mm):
             return None
         w, h = self.config.width, self.config.height
-        left, right = (self.renderer.render(c, w, h) for c in PERIPHERAL)
+        left, right = (self.renderer.render(c, w, h) for c in PERIPHERAL_CAMERAS)
         o = self.pipeline.locate(left, right, "hand_ball")
         return np.asarray(o.position_mm) if o.visible else None
 
@@ -331,6 +305,35 @@ def simulated_robot(config: BabbleConfig) -> Robot:
     return Robot.simulated(
         config.scene, seed=config.seed, keyframe="home", gyro=_gyro_options(config.gyro_noise)
     )
+
+
+def settle(robot: Robot, config: BabbleConfig, on_tick: Callable[[], None] | None = None) -> None:
+    """Tick until no joint's encoder changes by more than settle_deg in one tick (or settle_ticks)."""
+    previous = robot.joint_positions()
+    for tick in range(config.settle_ticks):
+        robot.tick()
+        if on_tick:
+            on_tick()
+        q = robot.joint_positions()
+        change = np.degrees(np.abs(q - previous)).max()
+        previous = q
+        if tick > 0 and change <= config.settle_deg:
+            return
+
+
+def ready_robot(config: BabbleConfig, robot: Robot | None = None) -> Robot:
+    """A simulated robot (``simulated_robot(config)`` unless given), its encoders calibrated, every joint
+    servoed to the config's keyframe posture and settled."""
+    robot = robot or simulated_robot(config)
+    if robot.sim is None:
+        raise ValueError("babbling needs a simulated robot (its cameras are rendered)")
+    if not robot.calibrated:
+        robot.calibrate()
+    model = sim.World(str(scene_path(config.scene)))
+    model.reset_to_keyframe(config.keyframe)
+    robot.command_positions(dict(zip(model.joint_names, model.joint_positions, strict=True)))
+    settle(robot, config)
+    return robot
 
 
 def _gyro_options(noise: float) -> sim.GyroOptions:

@@ -21,9 +21,9 @@ import cv2
 import numpy as np
 
 from nico import vision
+from nico.kinematics import PERIPHERAL_CAMERAS
 from nico.paths import scene_path
 
-PERIPHERAL = ("left_eye_peripheral", "right_eye_peripheral")
 BOARD_BODY = "chessboard"
 #: Inner corners of the board (columns along the board's local x, rows along its local -y).
 BOARD_INNER = (8, 6)
@@ -47,7 +47,7 @@ class CalibrationConfig:
     margin_px: float = 8.0  # the whole board (with its border) at least this far inside the image
     seed: int = 0
     scene: str = "calibration"
-    cameras: tuple[str, ...] = PERIPHERAL
+    cameras: tuple[str, ...] = PERIPHERAL_CAMERAS
     true_k1: dict[str, float] = field(default_factory=dict)  # lens to set in the simulator (default lens)
     true_k2: dict[str, float] = field(default_factory=dict)
 

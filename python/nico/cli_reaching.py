@@ -193,7 +193,4 @@ def reach(
     )
     console.print(f"wrote {folder}")
     if as_json:
-        emit_json(
-            {k: v for k, v in m.items()}
-            | {"output": str(folder), "files": {k: str(v) for k, v in files.items()}}
-        )
+        emit_json(m | {"output": str(folder), "files": {k: str(v) for k, v in files.items()}})

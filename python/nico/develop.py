@@ -18,7 +18,7 @@ import numpy as np
 from nico import calibration as calib
 from nico import camera_calibration as cc
 from nico import joint_attention, reach_experiment, reachability, reaching, vision
-from nico.babbling import BabbleConfig, BabbleDataset, Babbler, simulated_robot
+from nico.babbling import BabbleConfig, BabbleDataset, Babbler, ready_robot, simulated_robot
 from nico.kinematics import ArmKinematics
 from nico.learning import Rbfn
 from nico.robot_reach import RobotReacher, target_positions
@@ -208,9 +208,7 @@ class Development:
     def _reach_on_robot(self, config: reach_experiment.ReachConfig) -> dict:
         """§4.3 on the simulated robot: motors follow the ReachController, cameras see target and hand."""
         if self.robot is None or not self.robot.calibrated:
-            self.robot = Babbler(
-                self._babble_config()
-            ).robot  # powers on, calibrates, takes the babble posture
+            self.robot = ready_robot(self._babble_config(), self.robot)
         sim_before = self.robot.sim.time
         reacher = RobotReacher(self.robot, self._forward_model().net)
         arm = ArmKinematics()

@@ -18,7 +18,7 @@ import math
 import numpy as np
 
 from nico import learning
-from nico.caregiver import OBJECTS_MM, REFERENCE_POSE, SUBJECTS, Caregiver, Response, direction_to, unit
+from nico.caregiver import OBJECTS_MM, SUBJECTS, Caregiver, Response, unit
 
 OBJECT_NAMES = tuple(OBJECTS_MM)
 
@@ -270,11 +270,6 @@ def social_delays(config: AttentionConfig, seed: int, per_subject: int = 100) ->
         "sim_minutes_per_100": float(np.mean([e.sim_s for e in episodes]) * 100 / 60),
         "measured": measured,
     }
-
-
-def reference_angle_deg(point_mm: np.ndarray) -> float:
-    """Angle between the reference pose and the direction to a point [deg] (geometry check)."""
-    return float(np.degrees(np.arccos(np.clip(direction_to(point_mm) @ REFERENCE_POSE, -1, 1))))
 
 
 #: The variants run by ``experiment``: §6.3's protocol, then the two extensions beyond the thesis.

@@ -27,6 +27,8 @@ ARM_JOINTS: tuple[str, ...] = (
 NECK_JOINTS: tuple[str, ...] = ("neck_pitch", "neck_roll", "neck_pan", "head_pitch")
 #: The camera whose frame is the eye frame.
 EYE_CAMERA = "left_eye_peripheral"
+#: The peripheral stereo pair, left first.
+PERIPHERAL_CAMERAS = (EYE_CAMERA, "right_eye_peripheral")
 #: The end-effector ball's site.
 HAND_SITE = "right_hand_ball"
 #: The right shoulder's centre, where the arm line of a point starts.

@@ -13,11 +13,17 @@ import numpy as np
 
 from nico import control, vision
 from nico._core import sim
-from nico.kinematics import ARM_JOINTS, HAND_SITE, ArmKinematics, eye_from_world, to_eye_mm
+from nico.kinematics import (
+    ARM_JOINTS,
+    HAND_SITE,
+    PERIPHERAL_CAMERAS,
+    ArmKinematics,
+    eye_from_world,
+    to_eye_mm,
+)
 from nico.learning import Rbfn
 from nico.robot import Robot
 
-PERIPHERAL = ("left_eye_peripheral", "right_eye_peripheral")
 #: The right arm hanging by the body, out of the cameras' view (as the babble keyframe holds the left) [rad].
 REST_POSTURE_RAD = np.array([0.1, 0.0, 0.3, 0.0, 0.0, 0.0])
 
@@ -54,7 +60,7 @@ class RobotReacher:
         return np.degrees(self.robot.joint_positions()[self.index])
 
     def perceive(self, obj: str, width: int) -> np.ndarray | None:
-        left, right = (self.renderer.render(c, width, width * 3 // 4) for c in PERIPHERAL)
+        left, right = (self.renderer.render(c, width, width * 3 // 4) for c in PERIPHERAL_CAMERAS)
         o = self.pipelines[width].locate(left, right, obj)
         return np.asarray(o.position_mm) if o.visible else None
 

@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 from nico import camera_calibration as cc
 from nico import vision
+from nico.kinematics import PERIPHERAL_CAMERAS
 
 NICO = str(Path(sys.executable).parent / "nico")
 
@@ -33,12 +34,12 @@ def test_the_board_has_8x6_inner_corners_in_the_render(full, tmp_path):
 
 
 def test_detected_corners_match_the_true_projections(full):
-    for camera in cc.PERIPHERAL:
+    for camera in PERIPHERAL_CAMERAS:
         assert full["cameras"][camera]["corner_error_rms_px"] < 0.3
 
 
 def test_calibration_recovers_k1_k2_within_5_percent_with_subpixel_reprojection(full):
-    for camera in cc.PERIPHERAL:
+    for camera in PERIPHERAL_CAMERAS:
         c = full["cameras"][camera]
         assert (c["true_k1"], c["true_k2"]) == (vision.NICO_DEFAULT_K1, vision.NICO_DEFAULT_K2)
         assert c["k1_rel_error"] < 0.05 and c["k2_rel_error"] < 0.05, c
@@ -46,7 +47,7 @@ def test_calibration_recovers_k1_k2_within_5_percent_with_subpixel_reprojection(
         assert abs(c["fx"] - c["true_fx"]) / c["true_fx"] < 0.01
         assert abs(c["cx"] - c["true_cx"]) < 3.0 and abs(c["cy"] - c["true_cy"]) < 3.0
     assert full["reprojection_px"] < 0.5
-    assert full["k1_rel_error"] == max(full["cameras"][c]["k1_rel_error"] for c in cc.PERIPHERAL)
+    assert full["k1_rel_error"] == max(full["cameras"][c]["k1_rel_error"] for c in PERIPHERAL_CAMERAS)
 
 
 def test_stereo_calibration_recovers_the_45_mm_parallel_baseline(full):
@@ -63,11 +64,11 @@ def test_calibration_recovers_another_lens():
         views=12,
         stereo_views=4,
         seed=3,
-        true_k1={c: -0.15 for c in cc.PERIPHERAL},
-        true_k2={c: 0.03 for c in cc.PERIPHERAL},
+        true_k1={c: -0.15 for c in PERIPHERAL_CAMERAS},
+        true_k2={c: 0.03 for c in PERIPHERAL_CAMERAS},
     )
     m = cc.calibrate(config)
-    for camera in cc.PERIPHERAL:
+    for camera in PERIPHERAL_CAMERAS:
         assert m["cameras"][camera]["true_k1"] == pytest.approx(-0.15)
     assert m["k1_rel_error"] < 0.05 and m["k2_rel_error"] < 0.1 and m["reprojection_px"] < 0.5
 
@@ -100,7 +101,7 @@ def test_cli_json_contract(tmp_path):
     metrics = json.loads(run.stdout.strip().splitlines()[-1])
     for key in ("reprojection_px", "k1_rel_error", "k2_rel_error", "cameras", "stereo", "output"):
         assert key in metrics
-    assert set(metrics["cameras"]) == set(cc.PERIPHERAL)
+    assert set(metrics["cameras"]) == set(PERIPHERAL_CAMERAS)
     assert metrics["reprojection_px"] < 0.5 and metrics["k1_rel_error"] < 0.05
     assert metrics["k1_rel_error"] == max(c["k1_rel_error"] for c in metrics["cameras"].values())
     for name in ("stereo.yaml", "left_eye_peripheral.yaml", "right_eye_peripheral.yaml", "config.json"):
