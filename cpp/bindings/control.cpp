@@ -179,7 +179,7 @@ void bind_reach_controller(py::module_& m) {
                        const std::optional<Array>& upper, std::optional<Eigen::Index> num_joints, double step_size,
                        int max_steps, double damping, double tolerance, const py::object& null_space, bool pointing,
                        double kappa_threshold, std::vector<int> elbow_columns, bool latch, double min_progress,
-                         bool redistribute_at_limits) {
+                       bool redistribute_at_limits, int stall_steps, double stall_mm) {
              control::ReachControllerOptions o;
              o.itga.limits = limits_of(lower, upper);
              const Eigen::Index d = joints_of(num_joints, o.itga.limits, forward, jacobian);
@@ -195,13 +195,16 @@ void bind_reach_controller(py::module_& m) {
                o.pointing->elbow_columns = std::move(elbow_columns);
                o.pointing->latch = latch;
                o.pointing->min_progress = min_progress;
+               o.pointing->stall_steps = stall_steps;
+               o.pointing->stall_mm = stall_mm;
              }
              return ReachController(forward_of(forward, d), jacobian_of(jacobian, d), d, std::move(o));
            }),
            py::arg("forward"), py::arg("jacobian"), py::arg("lower"), py::arg("upper"), py::arg("num_joints"),
            py::arg("step_size"), py::arg("max_steps"), py::arg("damping"), py::arg("tolerance"), py::arg("null_space"),
            py::arg("pointing"), py::arg("kappa_threshold"), py::arg("elbow_columns"), py::arg("latch"),
-           py::arg("min_progress"), py::arg("redistribute_at_limits") = false, py::keep_alive<1, 2>(),  // an Rbfn's fast path holds a pointer to it
+           py::arg("min_progress"), py::arg("redistribute_at_limits") = false, py::arg("stall_steps") = 0,
+           py::arg("stall_mm") = 1.0, py::keep_alive<1, 2>(),  // an Rbfn's fast path holds a pointer to it
            py::keep_alive<1, 3>())
       .def(
           "set_target", [](ReachController& c, const Array& target) { c.set_target(point_arg(target, "target")); },
@@ -296,7 +299,7 @@ void bind_control(py::module_& m) {
       [](const py::object& forward, const py::object& jacobian, const Array& theta0, const Array& target,
          double step_size, int max_steps, const py::object& feedback, const std::optional<Array>& lower,
          const std::optional<Array>& upper, double damping, double kappa_threshold, std::vector<int> elbow_columns,
-         bool latch, double min_progress) {
+         bool latch, double min_progress, int stall_steps, double stall_mm) {
         const Eigen::VectorXd q0 = vector_arg(theta0, "theta0");
         const Eigen::Vector3d xt = point_arg(target, "target");
         const auto f = forward_of(forward, q0.size());
@@ -311,6 +314,8 @@ void bind_control(py::module_& m) {
         o.elbow_columns = std::move(elbow_columns);
         o.latch = latch;
         o.min_progress = min_progress;
+        o.stall_steps = stall_steps;
+        o.stall_mm = stall_mm;
         ReachResult r;
         {
           py::gil_scoped_release release;
@@ -321,7 +326,7 @@ void bind_control(py::module_& m) {
       py::arg("forward"), py::arg("jacobian"), py::arg("theta0"), py::arg("target"), py::arg("step_size"),
       py::arg("max_steps"), py::arg("feedback"), py::arg("lower"), py::arg("upper"), py::arg("damping"),
       py::arg("kappa_threshold"), py::arg("elbow_columns"), py::arg("latch"), py::arg("min_progress"),
-      "Pointing (§5.2); use nico.point.");
+      py::arg("stall_steps") = 0, py::arg("stall_mm") = 1.0, "Pointing (§5.2); use nico.point.");
 
   bind_reach_controller(m);
 

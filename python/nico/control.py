@@ -122,14 +122,18 @@ def point(
     latch: bool = True,
     min_progress: float = 1e-3,
     damping: float = 0.0,
+    stall_steps: int = 0,
+    stall_mm: float = 1.0,
     shoulder: Sequence[float] | np.ndarray | None = None,
 ) -> ReachResult:
     """Reach for ``target``, pointing at it when it is out of reach (§5.2, Eq. 5.8/5.9).
 
     ITGA as in :func:`itga` while κ(J) ≤ ``kappa_threshold``; above it the ``elbow_columns``
     (0-based; θ3, θ4 by default) are dropped and the other joints follow Δθ' = (J'ᵀJ')⁻¹J'ᵀΔx with
-    the elbow frozen (``latch``: for the rest of the movement). ``stop_reason`` is "converged"
-    (reachable after all), "aligned" (‖J'Δθ'‖ < ``min_progress`` mm), "singular" or "max_steps";
+    the elbow frozen (``latch``: for the rest of the movement). Beyond the thesis, ``stall_steps`` > 0
+    also starts pointing when the distance to the target shrank by less than ``stall_mm`` over the last
+    ``stall_steps`` steps (a failed reach), and ``damping`` damps J'# as well as J#. ``stop_reason`` is
+    "converged" (reachable after all), "aligned" (‖J'Δθ'‖ < ``min_progress`` mm), "singular" or "max_steps";
     ``truncated`` marks the pointing steps. With ``shoulder`` (mm, evaluation only — the controller
     never uses it) the result gets ``pointing_angle``: degrees between shoulder→x~(final) and
     shoulder→target.
@@ -152,6 +156,8 @@ def point(
         [int(c) for c in elbow_columns],
         bool(latch),
         float(min_progress),
+        int(stall_steps),
+        float(stall_mm),
     )
     if shoulder is not None:
         hand = result.positions[-1] if result.steps else result.position_start
@@ -191,6 +197,8 @@ class ReachController(_CoreReachController):
         latch: bool = True,
         min_progress: float = 1e-3,
         redistribute_at_limits: bool = False,
+        stall_steps: int = 0,
+        stall_mm: float = 1.0,
     ) -> None:
         rows = None if joint_limits is None else len(joint_limits)
         lower, upper = _limits(joint_limits, rows)
@@ -211,4 +219,6 @@ class ReachController(_CoreReachController):
             bool(latch),
             float(min_progress),
             bool(redistribute_at_limits),
+            int(stall_steps),
+            float(stall_mm),
         )

@@ -21,6 +21,12 @@ DEFAULT_MARGINS_MM = np.round(np.arange(0.5, 12.01, 0.25), 2)
 VARIANTS = ("f~J~", "f~J", "fJ~", "fJ")
 #: Columns of J dropped while pointing: elbow pitch, lower-arm twist and both wrist joints (0-based).
 NON_SHOULDER_COLUMNS = (2, 3, 4, 5)
+#: Pointing's λ [mm/deg] of J# and J'#: undamped, a target straight ahead (the arm along the shoulder-roll
+#: axis) swings the roll to its limit and the pointing stalls there.
+POINTING_DAMPING = 0.5
+#: A reach that gained less than 1 mm over 5 steps has failed: it turns into pointing (the learned J~
+#: off the babbled postures may never pass the κ threshold).
+POINTING_STALL = {"stall_steps": 5, "stall_mm": 1.0}
 
 
 @dataclasses.dataclass
@@ -178,7 +184,8 @@ def pointing_targets(
 ) -> np.ndarray:
     """Out-of-reach targets the arm can point at [mm]: on the line from the shoulder through the hand of a
     random near-straight arm (shoulder joints anywhere in their ranges), 400–700 mm from the shoulder, and
-    seen by both cameras (as the objects across a table of Ch. 6 are)."""
+    seen by both cameras (as the objects across a table of Ch. 6 are), as is that arm's hand: the pointing
+    posture lies where babbling, which keeps only seen hands, taught the forward model."""
     shoulder = arm.shoulder_mm()
     targets = []
     for _ in range(10000 * count):
@@ -186,18 +193,24 @@ def pointing_targets(
         theta[2:] = [rng.uniform(0.0, 20.0), 0.0, 0.0, 0.0]  # elbow nearly straight, wrist neutral
         direction = arm(theta) - shoulder
         target = shoulder + rng.uniform(400.0, 700.0) * direction / np.linalg.norm(direction)
-        if vision.perceive_point(rig, target, vision.AnalyticOptions(quantise=False)).visible:
+        if _seen(rig, target) and _seen(rig, arm(theta)):
             targets.append(target)
             if len(targets) == count:
                 return np.array(targets)
     raise RuntimeError(f"found only {len(targets)} pointing targets of {count}")
 
 
+def _seen(rig: vision.StereoRig, point_mm: np.ndarray) -> bool:
+    return vision.perceive_point(rig, point_mm, vision.AnalyticOptions(quantise=False)).visible
+
+
 def point_at(
     net: learning.Rbfn, arm: ArmKinematics, target: np.ndarray, step_size: float = 10.0, **options
 ) -> control.ReachResult:
-    """§5.2: ITGA(f̃,J̃) that, once κ(J̃) passes the threshold, drives the two shoulder joints alone (J' is
-    3×2 as in the thesis): the elbow and — on Nico's six-joint arm — the wrist columns are dropped."""
+    """§5.2: ITGA(f̃,J̃) that, once κ(J̃) passes the threshold or the reach stalls, drives the two shoulder
+    joints alone (J' is 3×2 as in the thesis): the elbow and — on Nico's six-joint arm — the wrist columns
+    are dropped. Damped (POINTING_DAMPING) in both phases."""
+    options = {"damping": POINTING_DAMPING, **POINTING_STALL, **options}
     return control.point(
         net,
         net,

@@ -56,13 +56,10 @@ def test_pointing_ends_near_the_shoulder_target_line(setup):
     far = reaching.pointing_targets(arm, rig, 5, np.random.default_rng(2))
     shoulder = arm.shoulder_mm()
     assert np.all(np.linalg.norm(far - shoulder, axis=1) >= 400.0)
-    good = 0
     for target in far:
         result = reaching.point_at(model.net, arm, target)
-        # Switched to the shoulder-only Jacobian and ended near the line; some reaches stall at a joint
-        # limit before the arm is stretched (the issue notes say how often), so not every one does.
-        good += bool(result.truncated.any()) and reaching.pointing_angle_deg(arm, result.theta, target) < 6.0
-    assert good >= 3
+        assert result.truncated.any() and not result.converged
+        assert reaching.pointing_angle_deg(arm, result.theta, target) < 3.0
 
 
 def test_path_curvature():
@@ -92,7 +89,7 @@ def test_issue_6_numbers_on_rendered_babbling(tmp_path):
     assert m["feedback_640_mean_error_mm"] <= 1.5
     # Most points end within 3 deg; 10-30 % stall at a shoulder limit (exact f and J too): the issue's
     # "all within 3 deg" is not met, so only the typical case is checked here.
-    assert m["tests"]["pointing"]["blind"]["fraction_within_3deg"] >= 0.6
+    assert m["tests"]["pointing"]["blind"]["fraction_within_3deg"] == 1.0
     assert m["reachability_accuracy"] >= 0.9
     assert m["neck_blind_mean_error_mm"] <= 20.0
     assert m["neck_feedback_curvature"] > 0.0

@@ -11,9 +11,23 @@
 
 namespace nico::control {
 
+namespace {
+/// Records the distance and tells whether it shrank by less than stall_mm over the last stall_steps steps.
+bool stalled(PointingState& state, double distance, const TruncationOptions& truncation) {
+  if (truncation.stall_steps == 0) return false;
+  auto& d = state.distances;
+  d.push_back(distance);
+  const auto window = static_cast<std::size_t>(truncation.stall_steps) + 1;
+  if (d.size() > window) d.erase(d.begin());
+  return d.size() == window && d.front() - d.back() < truncation.stall_mm;
+}
+}  // namespace
+
 std::vector<Eigen::Index> kept_columns(const TruncationOptions& truncation, Eigen::Index d) {
   if (!(truncation.kappa_threshold > 1.0)) throw std::invalid_argument("point: kappa_threshold must be > 1");
   if (!(truncation.min_progress >= 0.0)) throw std::invalid_argument("point: min_progress must be >= 0");
+  if (truncation.stall_steps < 0 || !(truncation.stall_mm >= 0.0))
+    throw std::invalid_argument("point: stall_steps and stall_mm must be >= 0");
   const auto& elbow = truncation.elbow_columns;
   std::vector<Eigen::Index> kept;
   for (Eigen::Index j = 0; j < d; ++j) {
@@ -28,14 +42,16 @@ std::vector<Eigen::Index> kept_columns(const TruncationOptions& truncation, Eige
 
 ItgaStep point_step(const JacobianFn& jacobian, const Eigen::VectorXd& theta, const Eigen::Vector3d& x,
                     const Eigen::Vector3d& target, const ItgaOptions& reach, const TruncationOptions& truncation,
-                    const std::vector<Eigen::Index>& kept, bool& truncated) {
+                    const std::vector<Eigen::Index>& kept, PointingState& state) {
   ItgaStep step;
   Eigen::Vector3d dx;
   step.alpha = detail::step_towards(target, x, reach.step_size, dx);
   const Eigen::MatrixXd J = detail::jacobian_at(jacobian, theta);
   step.condition_number = condition_number(J);
+  bool& truncated = state.truncated;
   if (!truncation.latch) truncated = false;
   if (!truncated && step.condition_number > truncation.kappa_threshold) truncated = true;
+  if (!truncated && stalled(state, (target - x).norm(), truncation)) truncated = true;
   step.truncated = truncated;
   if (!truncated) {
     step.theta = detail::reach_update(J, theta, dx, reach);
@@ -49,7 +65,7 @@ ItgaStep point_step(const JacobianFn& jacobian, const Eigen::VectorXd& theta, co
     step.stop = "singular";
     return step;
   }
-  const Eigen::VectorXd dp = least_squares_solve(Jp, dx);
+  const Eigen::VectorXd dp = reach.damping > 0.0 ? pinv_solve(Jp, dx, reach.damping) : least_squares_solve(Jp, dx);
   if ((Jp * dp).norm() < truncation.min_progress) {
     step.stop = "aligned";
     return step;
@@ -74,9 +90,9 @@ ReachResult point(const ForwardFn& forward, const JacobianFn& jacobian, const Ei
   ReachResult r = detail::start_result(forward, feedback, theta_start, target);
   Eigen::Vector3d x = r.position_start;
   bool seen = false;
-  bool truncated = false;
+  PointingState state;
   for (int i = 1; i <= options.max_steps; ++i) {
-    const ItgaStep step = point_step(jacobian, r.theta, x, target, reach, options, kept, truncated);
+    const ItgaStep step = point_step(jacobian, r.theta, x, target, reach, options, kept, state);
     if (!step.stop.empty()) {
       r.stop_reason = step.stop;
       break;

@@ -19,19 +19,33 @@ struct TruncationOptions {
   /// perpendicular to what the shoulder can do, i.e. the arm lies on the shoulder–target line.
   double min_progress = 1e-3;
   double singular_kappa = 1e10;  ///< J' counts as singular (stop "singular") when κ(J') exceeds it
+  /// Beyond §5.2: a failed reach starts pointing too — once the distance to the target has shrunk by less than
+  /// stall_mm over the last stall_steps steps, whatever κ says (a learned J̃ off the babbled postures may never
+  /// pass the threshold). 0 steps: κ alone, as in the thesis.
+  int stall_steps = 0;
+  double stall_mm = 1.0;
+};
+
+/// What pointing carries from step to step: the latch and the recent distances to the target (mm).
+struct PointingState {
+  bool truncated = false;
+  std::vector<double> distances;
 };
 
 /// Parameters of one pointing movement.
 struct PointOptions : TruncationOptions {
   double step_size = 10.0;  ///< mm, the bound on ‖Δx‖ per step
   int max_steps = 1000;     ///< iteration cap
-  double damping = 0.0;     ///< λ of the full-J pseudo-inverse (as in ItgaOptions)
-  JointLimits limits;       ///< per-joint clamp, degrees
+  /// λ of the damped pseudo-inverse in both phases, J# and J'# (0: Eq. 5.7/5.9 exactly). Near the shoulder's own
+  /// gimbal (the arm along the roll axis) the undamped J'# swings the roll to a limit; λ ≈ 0.5 mm/deg prevents it.
+  double damping = 0.0;
+  JointLimits limits;  ///< per-joint clamp, degrees
 };
 
-/// ITGA with the §5.2 extension: while κ(J) ≤ threshold, Δθ = J#Δx; above it, Δθ' = (J'ᵀJ')⁻¹J'ᵀΔx on the
-/// remaining (shoulder) joints with the elbow frozen. Stops when α = 1 ("converged": the target was reachable),
-/// when progress stops ("aligned"), when J' is singular ("singular") or at max_steps. Same errors as itga.
+/// ITGA with the §5.2 extension: while κ(J) ≤ threshold (and the reach has not stalled, if asked), Δθ = J#Δx;
+/// then Δθ' = (J'ᵀJ')⁻¹J'ᵀΔx on the remaining (shoulder) joints with the elbow frozen. Stops when α = 1 ("converged":
+/// the target was reachable), when progress stops ("aligned"), when J' is singular ("singular") or at max_steps. Same
+/// errors as itga.
 ReachResult point(const ForwardFn& forward, const JacobianFn& jacobian, const Eigen::VectorXd& theta_start,
                   const Eigen::Vector3d& target, const PointOptions& options = {}, const FeedbackFn& feedback = {});
 
@@ -41,11 +55,11 @@ std::vector<Eigen::Index> kept_columns(const TruncationOptions& truncation, Eige
 
 /// One pointing iteration (the loop body of point()): α and Δx as in itga_step; while κ(J) ≤ threshold (and
 /// not latched) the reaching update of `reach` (its step size, damping, limits, null space); above it
-/// Δθ' = (J'ᵀJ')⁻¹J'ᵀΔx on the `kept` columns, or stop "aligned"/"singular" without moving. `truncated` is the
-/// latch state, carried from step to step.
+/// Δθ' = J'#Δx on the `kept` columns (damped with reach.damping; (J'ᵀJ')⁻¹J'ᵀΔx when 0), or stop
+/// "aligned"/"singular" without moving. `state` (the latch, the stall window) is carried from step to step.
 ItgaStep point_step(const JacobianFn& jacobian, const Eigen::VectorXd& theta, const Eigen::Vector3d& x,
                     const Eigen::Vector3d& target, const ItgaOptions& reach, const TruncationOptions& truncation,
-                    const std::vector<Eigen::Index>& kept, bool& truncated);
+                    const std::vector<Eigen::Index>& kept, PointingState& state);
 
 /// The angle in degrees between the arm line (shoulder → hand) and the shoulder → target line; throws
 /// std::invalid_argument on non-finite points or when hand or target coincides with the shoulder.

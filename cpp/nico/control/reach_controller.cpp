@@ -70,7 +70,7 @@ void ReachController::set_target(const Eigen::Vector3d& target_mm) {
   target_ = target_mm;
   moving_ = true;
   steps_ = 0;
-  truncated_ = false;
+  pointing_state_ = {};
   state_ = ReachState::kReaching;
 }
 
@@ -111,9 +111,9 @@ ReachTick ReachController::tick(const Eigen::VectorXd& theta_deg,
     const bool seen = perceived_hand && perceived_hand->allFinite();
     const Eigen::Vector3d x = seen ? *perceived_hand : predict(forward_, theta_deg);
     const ItgaOptions& o = options_.itga;
-    const ItgaStep step = options_.pointing
-                              ? point_step(jacobian_, theta_deg, x, *target_, o, *options_.pointing, kept_, truncated_)
-                              : itga_step(jacobian_, theta_deg, x, *target_, o);
+    const ItgaStep step =
+        options_.pointing ? point_step(jacobian_, theta_deg, x, *target_, o, *options_.pointing, kept_, pointing_state_)
+                          : itga_step(jacobian_, theta_deg, x, *target_, o);
     last_.condition_number = step.condition_number;
     if (step.stop == "aligned") {  // pointing along the shoulder–target line: done, without a step
       finish(ReachState::kPointing);

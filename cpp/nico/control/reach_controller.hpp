@@ -87,8 +87,8 @@ class ReachController {
   std::optional<Eigen::Vector3d> target_;
   bool moving_ = false;  // ticks iterate (reaching or pointing, not yet finished)
   int steps_ = 0;
-  bool truncated_ = false;  // pointing's latch
-  ReachTick last_;          // the latest tick's report; its command is the one held
+  PointingState pointing_state_;  // pointing's latch and stall window
+  ReachTick last_;                // the latest tick's report; its command is the one held
 };
 
 }  // namespace nico::control

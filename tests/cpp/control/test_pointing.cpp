@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -44,6 +46,31 @@ TEST(Point, OutOfReachTargetsEndOnTheShoulderTargetLine) {
   std::printf("pointing: worst final angle %.4f deg over 20 targets\n", worst);
 }
 
+TEST(Point, AStalledReachTurnsIntoPointingWhateverKappaSays) {
+  const Arm arm;
+  PointOptions o;
+  o.limits = Arm::limits();
+  o.kappa_threshold = std::numeric_limits<double>::infinity();  // κ alone never truncates
+  o.damping = 0.5;
+  const Eigen::Vector3d dir = (arm.forward(Eigen::Vector4d(40, 30, 0, 0)) - arm.shoulder).normalized();
+  const Eigen::Vector3d t = arm.shoulder + 500.0 * dir;
+  const ReachResult plain = point(arm.f(), arm.J(), Arm::mid(), t, o);
+  EXPECT_EQ(std::count(plain.truncated.begin(), plain.truncated.end(), true), 0);
+  o.stall_steps = 5;
+  o.stall_mm = 1.0;
+  const ReachResult r = point(arm.f(), arm.J(), Arm::mid(), t, o);
+  ASSERT_TRUE(r.truncated.back());
+  const auto first = std::find(r.truncated.begin(), r.truncated.end(), true) - r.truncated.begin();
+  const auto distance_before = [&](Eigen::Index step) {  // ‖xt − x̃‖ as step `step` (0-based) saw it
+    return (t - (step == 0 ? r.position_start : Eigen::Vector3d(r.positions.row(step - 1)))).norm();
+  };
+  ASSERT_GE(first, 5);  // only once the last five steps gained less than 1 mm in all
+  EXPECT_LT(distance_before(first - 5) - distance_before(first), 1.0);
+  EXPECT_GE(distance_before(first - 6) - distance_before(first - 1), 1.0);
+  EXPECT_EQ(r.stop_reason, "aligned");
+  EXPECT_LT(pointing_angle_deg(arm.shoulder, arm.forward(r.theta), t), 1.0);
+}
+
 TEST(Point, ReachableTargetsAreReachedAsByItga) {
   const Arm arm;
   PointOptions o;
@@ -62,6 +89,9 @@ TEST(Point, RejectsBadInput) {
   o.elbow_columns = {7};
   EXPECT_THROW(point(arm.f(), arm.J(), Arm::mid(), Eigen::Vector3d(0, 0, 0), o), std::invalid_argument);
   EXPECT_THROW(point(arm.f(), arm.J(), Arm::mid(), Eigen::Vector3d(NAN, 0, 0)), std::invalid_argument);
+  o = PointOptions{};
+  o.stall_steps = -1;
+  EXPECT_THROW(point(arm.f(), arm.J(), Arm::mid(), Eigen::Vector3d(0, 0, 0), o), std::invalid_argument);
 }
 
 }  // namespace
