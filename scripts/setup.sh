@@ -11,6 +11,7 @@ DEBIAN_PACKAGES=(
   libeigen3-dev libmujoco-dev libqhull-dev libosmesa6-dev
   liblcm-dev liblcm-bin libglib2.0-dev libopencv-dev
   libgtest-dev libbenchmark-dev
+  clang libclang-rt-14-dev chromium  # libFuzzer harnesses; headless report rendering
 )
 VENV=${NICO_VENV:-.venv}
 PYTHON=${PYTHON:-python3}

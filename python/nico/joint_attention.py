@@ -27,6 +27,10 @@ OBJECT_NAMES = tuple(OBJECTS_MM)
 class AttentionConfig:
     frame_rate: float = 10.0  #: head-pose measurements per second
     pose_noise_deg: float = 1.5  #: the noisy-truth estimator's angular error, one sigma per axis
+    #: The head pose of a sample is the mean of this many frames ending at the sampling moment (0.5 s at
+    #: 10 frames/s): the estimator's frame-to-frame noise averages out while the head holds still. 1: one
+    #: frame, as the thesis took it.
+    pose_frames: int = 5
     sample_delay_s: float = 2.0  #: head pose taken this long after pointing completes (§6.3.1)
     box_frames: int = 20  #: box filter of the head-velocity curve (§6.3.1)
     engage_s: float = 1.0  #: look at the caregiver
@@ -103,11 +107,13 @@ class Episode:
         first = int(np.argmax(gap <= gap.min() + slack_deg_s))
         return float(self.times_s[hump_end + first])
 
-    def sample(self, delay_s: float, cue: str) -> np.ndarray:
-        """The learning input ``delay_s`` after completion: head angles (with the eye cue, eye angles too)."""
+    def sample(self, delay_s: float, cue: str, frames: int = 1) -> np.ndarray:
+        """The learning input ``delay_s`` after completion: head angles (with the eye cue, eye angles too),
+        averaged over the ``frames`` frames ending there."""
         i = int(np.argmin(np.abs(self.times_s - delay_s)))
-        x = pose_angles(self.head[i])[0]
-        return np.concatenate([x, pose_angles(self.eyes[i])[0]]) if cue == "head+eyes" else x
+        window = slice(max(0, i - frames + 1), i + 1)
+        x = pose_angles(self.head[window]).mean(axis=0)
+        return np.concatenate([x, pose_angles(self.eyes[window]).mean(axis=0)]) if cue == "head+eyes" else x
 
 
 def _frames(
@@ -155,8 +161,8 @@ def test_episode(
     for i, s in enumerate(still):
         run = run + 1 if s else 0
         if run >= need:
-            return response.looked_at, episode.sample(times[i], config.cue)
-    return response.looked_at, episode.sample(times[-1], config.cue)
+            return response.looked_at, episode.sample(times[i], config.cue, config.pose_frames)
+    return response.looked_at, episode.sample(times[-1], config.cue, config.pose_frames)
 
 
 _KNOWN = np.array([OBJECTS_MM[o][[0, 2]] for o in OBJECT_NAMES])
@@ -200,7 +206,7 @@ def training_inputs(episodes: list[Episode], config: AttentionConfig) -> np.ndar
         delays = [e.measured_delay_s(config.box_frames) for e in episodes if e.subject == subject]
         learned = float(np.nanmedian(delays)) if config.window == "learned" else config.sample_delay_s
         windows[subject] = learned
-    return np.array([e.sample(windows[e.subject], config.cue) for e in episodes])
+    return np.array([e.sample(windows[e.subject], config.cue, config.pose_frames) for e in episodes])
 
 
 def collect(subject: str, count: int, config: AttentionConfig, seed: int) -> list[Episode]:
@@ -275,6 +281,7 @@ def social_delays(config: AttentionConfig, seed: int, per_subject: int = 100) ->
 #: The variants run by ``experiment``: §6.3's protocol, then the two extensions beyond the thesis.
 VARIANTS = {
     "thesis": {"window": "fixed", "cue": "head"},
+    "single_frame": {"window": "fixed", "cue": "head", "pose_frames": 1},
     "learned_window": {"window": "learned", "cue": "head"},
     "eye_cue": {"window": "fixed", "cue": "head+eyes"},
     "learned_window_eye_cue": {"window": "learned", "cue": "head+eyes"},

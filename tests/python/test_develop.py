@@ -1,11 +1,15 @@
 """`nico develop --quick` end to end: every stage writes its results, the report shows their numbers, a
 run resumes from a later stage."""
 
+import base64
+import html
 import json
 import re
 import subprocess
 import sys
 
+import cv2
+import numpy as np
 import pytest
 
 
@@ -49,6 +53,35 @@ def test_the_report_shows_the_metrics_files_numbers(run):
         assert (folder / figure).is_file()
     assert "data:image/png;base64," in page
     assert (folder / "report.md").read_text().count("|") > 10
+
+
+def chromium(*args: str) -> str:
+    """Headless Chromium in a private network namespace (nothing can leave the machine); returns stdout."""
+    command = ["unshare", "-n", "chromium", "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run"]
+    out = subprocess.run([*command, *args], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr[-2000:]
+    return out.stdout
+
+
+def test_the_report_renders_in_headless_chromium(run, tmp_path):
+    folder, metrics = run
+    page = (folder / "report.html").as_uri()
+    shot = tmp_path / "report.png"
+    chromium(f"--screenshot={shot}", "--window-size=1200,2400", page)
+    image = cv2.imread(str(shot))
+    assert image is not None and image.shape[:2] == (2400, 1200)
+    assert image.std() > 10.0  # tables and figures drawn, not a blank page
+    dom = chromium("--dump-dom", page)  # the page as the browser parsed it
+    shown = [html.unescape(v) for v in re.findall(r'<td class="ours">([^<]+)</td>', dom)]
+    assert f"{metrics['stages']['reach']['blind_mean_error_mm']:.3g}" in shown
+    assert f"{metrics['stages']['joint_attention']['mixed_rate']:.3g}" in shown
+    assert re.search(rf'id="samples_total">{metrics["samples_total"]}<', dom)
+    figures = re.findall(r'<img alt="[^"]*" data-file="([^"]+)" src="data:image/png;base64,([^"]+)"', dom)
+    assert len(figures) >= 3
+    for name, data in figures:
+        assert (folder / name).is_file()
+        decoded = cv2.imdecode(np.frombuffer(base64.b64decode(data), np.uint8), cv2.IMREAD_COLOR)
+        assert decoded is not None and decoded.shape == cv2.imread(str(folder / name)).shape
 
 
 def test_resume_from_a_later_stage_reuses_the_earlier_results(run, tmp_path):
