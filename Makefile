@@ -4,7 +4,7 @@ VENV ?= .venv
 BUILD_DIR := build/skbuild
 export PATH := $(CURDIR)/$(VENV)/bin:$(PATH)
 
-.PHONY: setup develop test test-cpp test-python test-slow bench format lint
+.PHONY: setup develop test test-cpp test-python test-slow bench soak format lint
 
 setup:
 	bash scripts/setup.sh
@@ -27,6 +27,16 @@ test-python:
 ## the slow experiment tests, kept out of the default run
 test-slow: setup
 	bash scripts/pytest.sh -m slow
+
+## every benchmark (bench/) through `nico bench`, with the bench extra (scikit-learn: the GP baseline)
+bench: setup
+	$(VENV)/bin/python -c "import sklearn" 2>/dev/null || \
+	  flock build/.build.lock $(VENV)/bin/pip install -q --no-build-isolation -e '.[bench]'
+	nico bench
+
+## the reaching loop for one simulated hour: deadline misses, memory growth, error drift
+soak: setup
+	nico soak --sim-hours 1
 
 format:
 	ruff format python tests bench

@@ -8,7 +8,8 @@ noise on the training targets), in one run:
     no refit: the same shortcut the C++ takes). Both must choose the same centres as the C++.
   - predict + Jacobian per point with 150 centres: one call per point from Python, and batched.
   - held-out RMSE (against the noiseless arm) of RBFN-OLS with the knee-chosen margin (the thesis's way),
-    the best margin in hindsight, random centres, ridge variants, and scikit-learn's GaussianProcessRegressor.
+    the best margin in hindsight, random centres, ridge variants, and scikit-learn's GaussianProcessRegressor;
+    the knee-margin fit is timed as a whole (every centre, the size-margin curve, the refit) beside the GP's.
 Times are minima over repeats (other processes share the two cores; the load average is recorded); numpy runs
 on one BLAS thread, like the C++.
 Prints a table, then one JSON object as its last line.
@@ -188,15 +189,20 @@ def main() -> None:
 
     # --- held-out accuracy ------------------------------------------------------------------------
     acc = {}
-    full = Rbfn.fit_ols(X, Y, SPREAD, 0.0)
     margins = np.linspace(0.25, 10.0, 40)
-    sizes = full.sizes_for_margins(margins)
-    keep = sizes >= 0
-    knee = knee_margin(margins[keep], sizes[keep].astype(float))
-    ols_knee = Rbfn.fit_ols(X, Y, SPREAD, knee.margin)
+
+    def fit_with_knee() -> Rbfn:
+        """The thesis's whole procedure: every centre, the size-margin curve, its knee, the refit."""
+        sizes = Rbfn.fit_ols(X, Y, SPREAD, 0.0).sizes_for_margins(margins)
+        keep = sizes >= 0
+        return Rbfn.fit_ols(X, Y, SPREAD, knee_margin(margins[keep], sizes[keep].astype(float)).margin)
+
+    ols_knee = fit_with_knee()
+    keep = Rbfn.fit_ols(X, Y, SPREAD, 0.0).sizes_for_margins(margins) >= 0  # the margins OLS can reach
     acc["rbfn_ols_knee"] = {
-        "margin_mm": round(knee.margin, 3),
+        "margin_mm": round(ols_knee.margin, 3),
         "centres": ols_knee.num_centers,
+        "fit_ms": round(1e3 * best_time(fit_with_knee, max(3, args.repeats // 4)), 3),
         "heldout_rmse_mm": round(ols_knee.rmse(Xt, Yt), 3),
     }
     best = min(
