@@ -194,3 +194,67 @@ def reach(
     console.print(f"wrote {folder}")
     if as_json:
         emit_json(m | {"output": str(folder), "files": {k: str(v) for k, v in files.items()}})
+
+
+@app.command()
+def point(
+    dataset: str = typer.Option(None, help="Babbling dataset (nico babble); default: babble now."),
+    samples: int = typer.Option(400, help="Samples when babbling now."),
+    seed: int = typer.Option(0, help="Seed of babbling and of the robot."),
+    width: int = typer.Option(320, help="Babbling camera width [px]."),
+    perception: str = typer.Option("rendered", help=PERCEPTION_HELP),
+    targets: int = typer.Option(20, help="Out-of-reach targets the robot points at."),
+    target_seed: int = typer.Option(1, help="Seed of the targets."),
+    spread: float = typer.Option(130.0, help="RBF spread [deg]."),
+    out: str = typer.Option(None, help="Output folder (default: results/point-<UTC timestamp>/)."),
+    as_json: bool = typer.Option(False, "--json", help="Print the metrics as one JSON object (last line)."),
+) -> None:
+    """Point at out-of-reach targets on the simulated robot (thesis §5.2): the forward model from babbling
+    (OLS, knee margin), the target ball seen at 320x240, then the C++ ReachController lock-step at 10 Hz —
+    blind ITGA that turns into shoulder-only steps once κ(J~) passes 30 or the reach stalls — with the motors
+    following. Scored by the true arm line: the angle [deg] between shoulder -> hand and shoulder -> target.
+    Writes config.json and metrics.json."""
+    import dataclasses
+    import json
+    import time
+
+    import numpy as np
+    from rich.console import Console
+
+    from nico import reaching
+    from nico.babbling import ready_robot
+    from nico.robot_reach import RobotReacher, point_on_robot
+
+    console = Console(stderr=as_json)
+    config = _babble_config(samples, seed, width, perception, False, None)
+    data = _dataset(dataset, config, console, "babbling, head fixed")
+    start = time.perf_counter()
+    model = reaching.train_forward_model(data.theta_deg, data.x_mm, spread)
+    reacher = RobotReacher(ready_robot(config), model.net)
+    with console.status("pointing") as status:
+        result = point_on_robot(
+            reacher,
+            targets,
+            np.random.default_rng(target_seed),
+            lambda k: status.update(f"pointing: target {k}/{targets}"),
+        )
+    metrics = {
+        **{f"pointing_{k}": v for k, v in result.items() if k != "angles_deg"},
+        "hidden_units": model.net.num_centers,
+        "margin_mm": model.margin_mm,
+        "wall_s": time.perf_counter() - start,
+    }
+    folder = _results_folder(out, "point")
+    folder.mkdir(parents=True, exist_ok=True)
+    run_config = {"babbling": data.config, "spread": spread, "targets": targets, "target_seed": target_seed}
+    run_config["robot"] = dataclasses.asdict(reacher.config)
+    (folder / "config.json").write_text(json.dumps(run_config, indent=2, default=str))
+    (folder / "metrics.json").write_text(json.dumps(metrics | {"angles_deg": result["angles_deg"]}, indent=2))
+    console.print(
+        f"pointed at {result['targets']} targets ({result['unseen_skipped']} unseen skipped): mean "
+        f"{result['mean_deg']:.2f} deg, max {result['max_deg']:.2f} deg, "
+        f"{result['fraction_within_3deg']:.0%} within 3 deg; {result['mean_ticks']:.0f} ticks each"
+    )
+    console.print(f"wrote {folder}")
+    if as_json:
+        emit_json(metrics | {"output": str(folder)})

@@ -21,7 +21,7 @@ from nico import joint_attention, reach_experiment, reachability, reaching, visi
 from nico.babbling import BabbleConfig, BabbleDataset, Babbler, ready_robot, simulated_robot
 from nico.kinematics import ArmKinematics
 from nico.learning import Rbfn
-from nico.robot_reach import RobotReacher, target_positions
+from nico.robot_reach import RobotReacher, point_on_robot, target_positions
 
 STAGES = ("calibrate", "cameras", "babble", "train", "reach", "point", "joint_attention")
 
@@ -201,6 +201,7 @@ class Development:
         return {
             **reach_experiment.headline_metrics(tests, config),
             "robot_reach_mean_error_mm": tests["on_robot"]["mean_mm"],
+            "sim_s": tests["on_robot"]["sim_s"],
             "targets": config.targets,
             "tests": tests,
         }
@@ -248,7 +249,23 @@ class Development:
                 seed=config.seed + 3,
             ),
         }
-        return {**reach_experiment.headline_metrics(tests, config), "tests": tests}
+        self.say("point", "pointing on the robot")
+        tests["on_robot"] = self._point_on_robot(config)
+        return {
+            **reach_experiment.headline_metrics(tests, config),
+            "robot_pointing_max_angle_deg": tests["on_robot"]["max_deg"],
+            "sim_s": tests["on_robot"]["sim_s"],
+            "tests": tests,
+        }
+
+    def _point_on_robot(self, config: reach_experiment.ReachConfig) -> dict:
+        """§5.2 on the simulated robot: the ReachController points lock-step, the motors follow."""
+        if self.robot is None or not self.robot.calibrated:
+            self.robot = ready_robot(self._babble_config(), self.robot)
+        reacher = RobotReacher(self.robot, self._forward_model().net)
+        count = max(3, config.pointing_targets // 4)
+        rng = np.random.default_rng(config.seed + 5)
+        return point_on_robot(reacher, count, rng, lambda k: self.say("point", f"on the robot: {k}/{count}"))
 
     def _joint_attention(self) -> dict:
         self.say("joint_attention", "pointing to five simulated caregivers, learning where they look")

@@ -180,12 +180,17 @@ def path_curvature(path_mm: np.ndarray) -> float:
 
 
 def pointing_targets(
-    arm: ArmKinematics, rig: vision.StereoRig, count: int, rng: np.random.Generator
+    arm: ArmKinematics,
+    rig: vision.StereoRig,
+    count: int,
+    rng: np.random.Generator,
+    border_margin_px: float = 0.0,
 ) -> np.ndarray:
     """Out-of-reach targets the arm can point at [mm]: on the line from the shoulder through the hand of a
     random near-straight arm (shoulder joints anywhere in their ranges), 400–700 mm from the shoulder, and
     seen by both cameras (as the objects across a table of Ch. 6 are), as is that arm's hand: the pointing
-    posture lies where babbling, which keeps only seen hands, taught the forward model."""
+    posture lies where babbling, which keeps only seen hands, taught the forward model. The target's centre
+    lies ``border_margin_px`` inside both images."""
     shoulder = arm.shoulder_mm()
     targets = []
     for _ in range(10000 * count):
@@ -193,15 +198,16 @@ def pointing_targets(
         theta[2:] = [rng.uniform(0.0, 20.0), 0.0, 0.0, 0.0]  # elbow nearly straight, wrist neutral
         direction = arm(theta) - shoulder
         target = shoulder + rng.uniform(400.0, 700.0) * direction / np.linalg.norm(direction)
-        if _seen(rig, target) and _seen(rig, arm(theta)):
+        if _seen(rig, target, border_margin_px) and _seen(rig, arm(theta)):
             targets.append(target)
             if len(targets) == count:
                 return np.array(targets)
     raise RuntimeError(f"found only {len(targets)} pointing targets of {count}")
 
 
-def _seen(rig: vision.StereoRig, point_mm: np.ndarray) -> bool:
-    return vision.perceive_point(rig, point_mm, vision.AnalyticOptions(quantise=False)).visible
+def _seen(rig: vision.StereoRig, point_mm: np.ndarray, border_margin_px: float = 0.0) -> bool:
+    options = vision.AnalyticOptions(quantise=False, border_margin_px=border_margin_px)
+    return vision.perceive_point(rig, point_mm, options).visible
 
 
 def point_at(

@@ -55,6 +55,11 @@ STAGE_ROWS = {
         [
             ("pointing_max_angle_deg", "blind, max angle to the shoulder-target line [deg]", "on the line"),
             ("pointing_feedback_max_angle_deg", "with feedback, max angle [deg]", "-"),
+            (
+                "robot_pointing_max_angle_deg",
+                "on the simulated robot (motors, rendered target), max angle [deg]",
+                "-",
+            ),
             ("reachability_accuracy", "reachable-or-not classifier, test accuracy", "proposed (§5.2)"),
         ],
     ),

@@ -1,8 +1,9 @@
-"""Reaching on the simulated robot itself, lock-step at 10 Hz (thesis §4.3): the target ball is found in the
-peripheral images, then the C++ ReachController steps once per tick from the encoders' θ — 10 mm steps on
-the forward model until it predicts the hand within 50 mm, then 5 mm steps with the hand seen at 640×480
-whenever it is visible (the target as first seen at 320×240) — and the motors follow each command.
-Scored by the true hand and target.
+"""Reaching and pointing on the simulated robot itself, lock-step at 10 Hz (thesis §4.3, §5.2): the target
+ball is found in the peripheral images, then the C++ ReachController steps once per tick from the encoders'
+θ and the motors follow each command. Reaching: 10 mm steps on the forward model until it predicts the hand
+within 50 mm, then 5 mm steps with the hand seen at 640×480 whenever it is visible (the target as first
+seen at 320×240). Pointing: blind 10 mm steps of ITGA that turn into shoulder-only steps (reaching.point_at's
+settings). Scored by the true hand, shoulder and target.
 """
 
 from __future__ import annotations
@@ -11,12 +12,13 @@ import dataclasses
 
 import numpy as np
 
-from nico import control, vision
+from nico import control, reaching, vision
 from nico._core import sim
 from nico.kinematics import (
     ARM_JOINTS,
     HAND_SITE,
     PERIPHERAL_CAMERAS,
+    SHOULDER_SITE,
     ArmKinematics,
     eye_from_world,
     to_eye_mm,
@@ -37,6 +39,7 @@ class RobotReachConfig:
     fine_width: int = 640
     max_ticks: int = 120
     tolerance_mm: float = 1.0  #: the fine phase keeps stepping until the perceived hand is this close
+    max_point_ticks: int = 400  #: pointing's step cap (10 mm steps; the shoulder-only phase is slow)
 
 
 class RobotReacher:
@@ -80,8 +83,26 @@ class RobotReacher:
             redistribute_at_limits=True,
         )
 
-    def _tick(self, controller: control.ReachController, hand: np.ndarray | None) -> control.ReachTick:
-        tick = controller.tick(self.theta_deg(), hand)
+    def _see_target(self, target_world_m: np.ndarray) -> np.ndarray | None:
+        """Puts the target ball there and looks at it with the arm hanging out of view; then the arm goes to
+        the mid-range posture, where every movement starts (§4.3). None if the cameras miss the ball."""
+        self.robot.sim.scene.set_position("target", np.asarray(target_world_m, float))
+        self._move_to(REST_POSTURE_RAD)
+        target = self.perceive("target_ball", self.config.coarse_width)
+        if target is not None:
+            self._move_to(np.radians(self.limits.mean(axis=1)))
+        return target
+
+    def _settled_truth(self):
+        for _ in range(5):  # let the servos settle before scoring
+            self.robot.tick()
+        return eye_from_world(self.robot.sim.world), self.robot.sim.truth
+
+    def _tick(
+        self, controller: control.ReachController, hand: np.ndarray | None, theta: np.ndarray | None = None
+    ) -> control.ReachTick:
+        """One control tick from ``theta`` (the encoders' θ unless given), the motors following."""
+        tick = controller.tick(self.theta_deg() if theta is None else theta, hand)
         if tick.moved:
             self.robot.command_positions(dict(zip(ARM_JOINTS, np.radians(tick.command), strict=True)))
         self.robot.tick()
@@ -91,12 +112,9 @@ class RobotReacher:
         """Look at the target ball with the arm hanging out of view, move to the mid-range posture (where
         every reach starts, §4.3), reach for it. Returns what happened, with the true final error."""
         c = self.config
-        self.robot.sim.scene.set_position("target", np.asarray(target_world_m, float))
-        self._move_to(REST_POSTURE_RAD)
-        target = self.perceive("target_ball", c.coarse_width)
+        target = self._see_target(target_world_m)
         if target is None:
             return {"seen": False}
-        self._move_to(np.radians(self.limits.mean(axis=1)))
         ticks, feedback_ticks = 0, 0
         coarse = self._controller(c.coarse_step, c.switch_mm)
         coarse.set_target(target)
@@ -114,10 +132,7 @@ class RobotReacher:
             ticks += 1
             if tick.state != control.ReachState.REACHING:
                 break
-        for _ in range(5):  # let the servos settle before scoring
-            self.robot.tick()
-        frame = eye_from_world(self.robot.sim.world)
-        truth = self.robot.sim.truth
+        frame, truth = self._settled_truth()
         error = np.linalg.norm(
             to_eye_mm(frame, truth.site_position(HAND_SITE)) - to_eye_mm(frame, target_world_m)
         )
@@ -130,6 +145,70 @@ class RobotReacher:
             "perceived_distance_mm": float(tick.distance),
         }
 
+    def point(self, target_world_m: np.ndarray) -> dict:
+        """Point at an out-of-reach target ball, blind: the ReachController in pointing mode with
+        reaching.point_at's settings, one step per tick. Returns what happened, with the true angle between
+        the arm line (shoulder -> hand ball) and the shoulder -> target line."""
+        target = self._see_target(target_world_m)
+        if target is None:
+            return {"seen": False}
+        controller = control.ReachController(
+            self.net,
+            self.net,
+            self.limits,
+            step_size=self.config.coarse_step,
+            max_steps=self.config.max_point_ticks,
+            pointing=True,
+            elbow_columns=reaching.NON_SHOULDER_COLUMNS,
+            damping=reaching.POINTING_DAMPING,
+            **reaching.POINTING_STALL,
+        )
+        controller.set_target(target)
+        # Blind, θ~ integrates the commands as in Table 4.1: stepping from the encoders instead, the
+        # shoulder-only phase's sub-degree steps vanish in the servos' steady-state error under gravity.
+        theta = self.theta_deg()
+        for _ in range(self.config.max_point_ticks):
+            tick = self._tick(controller, None, theta)
+            if not tick.moved:
+                break
+            theta = tick.command
+        _, truth = self._settled_truth()
+        angle = control.pointing_angle(
+            truth.site_position(SHOULDER_SITE), truth.site_position(HAND_SITE), target_world_m
+        )
+        return {"seen": True, "angle_deg": float(angle), "ticks": tick.steps, "state": tick.state.name}
+
+
+def point_on_robot(
+    reacher: RobotReacher, count: int, rng: np.random.Generator, progress=lambda k: None
+) -> dict:
+    """§5.2 on the robot: pointing at ``count`` out-of-reach targets it sees (reaching.pointing_targets, 30 px
+    inside the 320×240 images), drawn until it has seen that many (the table hides some). Angles [deg]."""
+    arm = ArmKinematics()
+    rig = vision.peripheral_rig_from_model(reacher.config.coarse_width, reacher.config.coarse_width * 3 // 4)
+    sim_before = reacher.robot.sim.time
+    results, unseen = [], 0
+    while len(results) < count and unseen < 10 * count:
+        target = reaching.pointing_targets(arm, rig, 1, rng, border_margin_px=30.0)
+        result = reacher.point(world_positions(arm, target)[0])
+        if result["seen"]:
+            results.append(result)
+            progress(len(results))
+        else:
+            unseen += 1
+    angles = np.array([r["angle_deg"] for r in results])
+    return {
+        "targets": len(results),
+        "unseen_skipped": unseen,
+        "mean_deg": float(angles.mean()),
+        "max_deg": float(angles.max()),
+        "fraction_within_3deg": float(np.mean(angles <= 3.0)),
+        "aligned": int(sum(r["state"] == "POINTING" for r in results)),
+        "mean_ticks": float(np.mean([r["ticks"] for r in results])),
+        "sim_s": reacher.robot.sim.time - sim_before,
+        "angles_deg": angles.tolist(),
+    }
+
 
 def target_positions(arm: ArmKinematics, postures_deg: np.ndarray) -> np.ndarray:
     """World positions [m] of the hand ball at arm postures (where a target is certainly reachable)."""
@@ -138,3 +217,9 @@ def target_positions(arm: ArmKinematics, postures_deg: np.ndarray) -> np.ndarray
         arm(theta)
         out.append(np.asarray(arm.world.site_position(HAND_SITE)))
     return np.array(out)
+
+
+def world_positions(arm: ArmKinematics, targets_mm: np.ndarray) -> np.ndarray:
+    """World positions [m] of eye-frame points [mm] with the head as ``arm`` holds it."""
+    world_from_eye = np.linalg.inv(arm.eye_from_world)
+    return np.asarray(targets_mm) @ world_from_eye[:3, :3].T + world_from_eye[:3, 3]

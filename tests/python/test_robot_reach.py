@@ -1,17 +1,17 @@
-"""§4.3 on the simulated robot itself: the C++ ReachController lock-step with the motors, the target and the
-hand seen in rendered images."""
+"""§4.3 and §5.2 on the simulated robot itself: the C++ ReachController lock-step with the motors, the target
+and the hand seen in rendered images."""
 
 import numpy as np
 import pytest
 from nico import reaching, vision
 from nico.babbling import BabbleConfig, Babbler
 from nico.kinematics import ArmKinematics
-from nico.robot_reach import RobotReacher, target_positions
+from nico.robot_reach import RobotReacher, point_on_robot, target_positions
 
 
 @pytest.fixture(scope="module")
 def reacher():
-    babbler = Babbler(BabbleConfig(samples=300, perception="analytic", seed=11))
+    babbler = Babbler(BabbleConfig(samples=400, perception="analytic", seed=11))
     data = babbler.run()
     model = reaching.train_forward_model(data.theta_deg, data.x_mm)
     return RobotReacher(babbler.robot, model.net)
@@ -30,6 +30,15 @@ def test_the_robot_reaches_seen_targets_with_visual_feedback(reacher):
     assert np.median(errors) < 5.0
     assert all(r["feedback_ticks"] > 0 for r in seen)
     # The joints stayed within their ranges the whole time.
+    theta = reacher.theta_deg()
+    assert np.all(theta >= reacher.limits[:, 0] - 1.0) and np.all(theta <= reacher.limits[:, 1] + 1.0)
+
+
+def test_the_robot_points_along_the_shoulder_target_line(reacher):
+    result = point_on_robot(reacher, 3, np.random.default_rng(7))
+    assert result["targets"] == 3
+    assert result["aligned"] == 3  # each ended "aligned", not at the step cap
+    assert result["max_deg"] < 3.0
     theta = reacher.theta_deg()
     assert np.all(theta >= reacher.limits[:, 0] - 1.0) and np.all(theta <= reacher.limits[:, 1] + 1.0)
 
