@@ -245,6 +245,8 @@
               <body name="right_lower_arm" pos="0 0 -0.105">
                 <joint name="right_elbow_pitch" class="elbow" axis="0 -1 0" range="0 2.3562"/>
                 <geom name="right_elbow" class="distal" type="sphere" size="0.019" mass="0.02" material="dark"/>
+                <!-- On the elbow axis: the vertex of adult-like pointing's forearm angle (evaluation only). -->
+                <site name="right_elbow" pos="0 0 0" size="0.003"/>
                 <body name="right_forearm">
                   <joint name="right_lower_arm_twist" class="twist" axis="0 0 1" range="-1.5708 1.5708"/>
                   <geom name="right_forearm" class="distal" fromto="0 0 -0.015 0 0 -0.075" size="0.017" mass="0.12"/>

@@ -33,6 +33,7 @@ PERIPHERAL_CAMERAS = (EYE_CAMERA, "right_eye_peripheral")
 HAND_SITE = "right_hand_ball"
 #: The right shoulder's centre, where the arm line of a point starts.
 SHOULDER_SITE = "right_shoulder"
+ELBOW_SITE = "right_elbow"  #: on the elbow axis (evaluation only: adult-like pointing's forearm)
 
 
 def eye_from_world(world: sim.World) -> np.ndarray:
@@ -95,6 +96,11 @@ class ArmKinematics:
     def shoulder_mm(self) -> np.ndarray:
         """The shoulder's centre (both shoulder axes cross there) in the eye frame [mm]."""
         return to_eye_mm(self.eye_from_world, self.world.site_position(SHOULDER_SITE))
+
+    def elbow_mm(self, theta_deg: np.ndarray) -> np.ndarray:
+        """The elbow (on its axis) at posture θ, in the eye frame [mm]."""
+        self(theta_deg)
+        return to_eye_mm(self.eye_from_world, self.world.site_position(ELBOW_SITE))
 
     def jacobian(self, theta_deg: np.ndarray) -> np.ndarray:
         """J = ∂f/∂θ, 3 × d [mm/deg], by central differences."""

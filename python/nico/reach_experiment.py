@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from nico import reachability, reaching, vision
+from nico import adult_pointing, control, reachability, reaching, vision
 from nico.babbling import BabbleDataset
 from nico.kinematics import ArmKinematics
 
@@ -92,16 +92,36 @@ def pointing_tests(model: reaching.ForwardModel, config: ReachConfig) -> dict:
     )
     pointing = {}
     for name, feedback in (("blind", None), ("feedback", reaching.analytic_feedback(arm, fine_rig))):
-        angles = [
-            reaching.pointing_angle_deg(arm, reaching.point_at(model.net, arm, t, feedback=feedback).theta, t)
-            for t in far
-        ]
+        results = [reaching.point_at(model.net, arm, t, feedback=feedback) for t in far]
+        angles = [reaching.pointing_angle_deg(arm, r.theta, t) for r, t in zip(results, far, strict=True)]
         pointing[name] = {
-            "mean_deg": float(np.mean(angles)),
-            "max_deg": float(np.max(angles)),
-            "fraction_within_3deg": float(np.mean(np.array(angles) <= 3.0)),
+            **_angle_summary(angles),
+            "median_steps": float(np.median([r.steps for r in results])),
         }
+    adult = [
+        adult_pointing.adult_point(model.net, model.net.jacobian, arm.mid_range_deg, t, arm.limits_deg)
+        for t in far
+    ]
+    forearm = [  # the true lower arm: elbow -> hand ball against elbow -> target
+        control.pointing_angle(arm.elbow_mm(a.theta), arm(a.theta), t)
+        for a, t in zip(adult, far, strict=True)
+    ]
+    pointing["adult"] = {
+        **_angle_summary(forearm),
+        "aligned": float(np.mean([a.aligned for a in adult])),
+        "median_steps": float(np.median([a.steps for a in adult])),
+        "median_elbow_deg": float(np.median([a.theta[adult_pointing.ELBOW_COLUMN] for a in adult])),
+    }
     return pointing
+
+
+def _angle_summary(angles_deg) -> dict:
+    angles = np.asarray(angles_deg)
+    return {
+        "mean_deg": float(angles.mean()),
+        "max_deg": float(angles.max()),
+        "fraction_within_3deg": float(np.mean(angles <= 3.0)),
+    }
 
 
 def run(
@@ -168,6 +188,9 @@ def headline_metrics(tests: dict, config: ReachConfig) -> dict:
     if "pointing" in tests:
         out["pointing_max_angle_deg"] = tests["pointing"]["blind"]["max_deg"]
         out["pointing_feedback_max_angle_deg"] = tests["pointing"]["feedback"]["max_deg"]
+        out["pointing_fraction_within_3deg"] = tests["pointing"]["blind"]["fraction_within_3deg"]
+        out["adult_pointing_mean_forearm_angle_deg"] = tests["pointing"]["adult"]["mean_deg"]
+        out["adult_pointing_median_steps"] = tests["pointing"]["adult"]["median_steps"]
     if "reachability" in tests:
         out["reachability_accuracy"] = tests["reachability"]["accuracy"]
     return out

@@ -54,7 +54,13 @@ STAGE_ROWS = {
         "Pointing at out-of-reach targets (§5.2)",
         [
             ("pointing_max_angle_deg", "blind, max angle to the shoulder-target line [deg]", "on the line"),
+            ("pointing_fraction_within_3deg", "blind, share within 3 deg", "-"),
             ("pointing_feedback_max_angle_deg", "with feedback, max angle [deg]", "-"),
+            (
+                "adult_pointing_mean_forearm_angle_deg",
+                "adult-like (elbow bent, forearm on the line), mean forearm angle [deg]",
+                "proposed (§5.2)",
+            ),
             (
                 "robot_pointing_max_angle_deg",
                 "on the simulated robot (motors, rendered target), max angle [deg]",
