@@ -4,7 +4,7 @@ VENV ?= .venv
 BUILD_DIR := build/skbuild
 export PATH := $(CURDIR)/$(VENV)/bin:$(PATH)
 
-.PHONY: setup develop test test-cpp test-python test-slow bench soak format lint
+.PHONY: setup develop test test-cpp test-python test-slow bench soak fuzz format lint
 
 setup:
 	bash scripts/setup.sh
@@ -37,6 +37,11 @@ bench: setup
 ## the reaching loop for one simulated hour: deadline misses, memory growth, error drift
 soak: setup
 	nico soak --sim-hours 1
+
+## every fuzz harness (fuzz/) for FUZZ_SECONDS each; the seconds-long smoke is part of `make test`
+FUZZ_SECONDS ?= 600
+fuzz: setup
+	bash scripts/fuzz.sh --seconds $(FUZZ_SECONDS)
 
 format:
 	ruff format python tests bench

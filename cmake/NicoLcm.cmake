@@ -27,6 +27,9 @@ function(nico_lcm_generate)
     # lcm-gen appends to an existing __init__.py; start clean so removed types disappear
     COMMAND ${CMAKE_COMMAND} -E rm -rf ${ARG_CPP_OUT}/${ARG_PACKAGE} ${ARG_PYTHON_OUT}/${ARG_PACKAGE}
     COMMAND ${LCM_GEN_EXECUTABLE} --cpp --cpp-hpath ${ARG_CPP_OUT} ${ARG_SOURCES}
+    # lcm-gen's C++ decoders trust the wire (found by fuzz/): reject string lengths < 1 (INT_MIN - 1 overflows, then
+    # reads 2 GB past the buffer) and array counts beyond the bytes left (a 42-byte image_t zeroed 2 GB)
+    COMMAND sed -i -e "s/if(\\(__[a-z_]*len_*\\) > maxlen - pos) return -1;/if(\\1 < 1 || \\1 > maxlen - pos) return -1;/" -e "s/^\\( *\\)this->\\([a-z_]*\\)\\.resize(this->\\([a-z_]*\\));/\\1if(this->\\3 > maxlen - pos) return -1;\\n&/" ${cpp_headers}
     COMMAND ${LCM_GEN_PYTHON_EXECUTABLE} --python --ppath ${ARG_PYTHON_OUT} ${ARG_SOURCES}
     DEPENDS ${ARG_SOURCES}
     COMMENT "lcm-gen: ${ARG_PACKAGE} (C++ and Python)"

@@ -15,6 +15,7 @@ import dataclasses
 import json
 import math
 import zipfile
+import zlib
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
@@ -124,22 +125,23 @@ class BabbleDataset:
                 }
         except FileNotFoundError:
             raise DatasetError(f"{path}: no such dataset file") from None
-        except (
-            OSError,
-            ValueError,
-            KeyError,
-            zipfile.BadZipFile,
-        ) as error:  # JSONDecodeError is a ValueError
-            raise DatasetError(f"{path}: not a readable babbling dataset ({error})") from None
+        except (OSError, EOFError, ValueError, KeyError, zipfile.BadZipFile, zlib.error) as error:
+            raise DatasetError(
+                f"{path}: not a readable babbling dataset ({error})"
+            ) from None  # JSON errors too
+        meta = meta if isinstance(meta, dict) else {}
         if meta.get("format") != DATASET_FORMAT or meta.get("version") != DATASET_VERSION:
             raise DatasetError(
                 f"{path}: format {meta.get('format')} v{meta.get('version')}, expected {DATASET_FORMAT} "
                 f"v{DATASET_VERSION}"
             )
-        n = len(arrays["theta_deg"])
+        if not isinstance(meta.get("config"), dict) or not isinstance(meta.get("stats"), dict):
+            raise DatasetError(f"{path}: its metadata lacks the config or the stats")
+        n = len(arrays["theta_deg"]) if arrays["theta_deg"].ndim == 2 else -1
         widths = {"theta_deg": len(ARM_JOINTS), "neck_deg": len(NECK_JOINTS)}
         for name, array in arrays.items():
-            if array.shape != (n, widths.get(name, 3)) or not np.all(np.isfinite(array)):
+            shaped = array.dtype.kind == "f" and array.shape == (n, widths.get(name, 3))
+            if not shaped or not np.all(np.isfinite(array)):
                 raise DatasetError(f"{path}: array '{name}' has shape {array.shape} or non-finite values")
         return cls(**arrays, config=meta["config"], stats=meta["stats"])
 

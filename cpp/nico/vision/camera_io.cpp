@@ -20,9 +20,12 @@ cv::FileStorage open_read(const std::string& path) {
   try {
     cv::FileStorage fs(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_AUTO);
     if (!fs.isOpened()) throw VisionError("cannot open camera file " + path + " (not a FileStorage YAML/XML file?)");
+    if (!fs.root().isMap()) throw VisionError("camera file " + path + " is not a map of named entries");
     return fs;
   } catch (const cv::Exception& e) {
     throw VisionError("cannot parse camera file " + path + ": " + e.msg);
+  } catch (const std::logic_error& e) {  // OpenCV 4.6's parser throws std::length_error on some corrupt files
+    throw VisionError("cannot parse camera file " + path + ": " + e.what());
   }
 }
 

@@ -1,0 +1,84 @@
+/// nico-reach's node (cpp/apps/reach_node) fed a stream of fuzzed NICO_JOINT_STATE, NICO_TARGET, NICO_HAND and
+/// NICO_STEREO messages and ticks, over an in-process LCM bus, with a small learned model and a stereo rig.
+/// Properties: no crash, no sanitizer report, no exception out of the node; every message is counted exactly once
+/// (accepted, stale/out of order/from the future, or invalid with a reason); every joint command it publishes is
+/// finite and within the joint limits.
+
+#include <nico_lcm/joint_command_t.hpp>
+#include <string>
+#include <vector>
+
+#include "fuzz_util.hpp"
+#include "nico/control/reach_controller.hpp"
+#include "nico/runtime/channels.hpp"
+#include "nico/runtime/lcm_bus.hpp"
+#include "nico/runtime/message_codec.hpp"
+#include "reach_node.hpp"
+
+namespace {
+
+using namespace nico;
+constexpr double kLimitDeg = 90.0;
+
+learning::Rbfn small_model() {
+  std::srand(1);  // Eigen's Random: the same model in every run
+  const learning::RowMatrixXd centers = 40.0 * learning::RowMatrixXd::Random(8, 6);
+  const learning::RowMatrixXd weights = 100.0 * learning::RowMatrixXd::Random(8, 3);
+  return learning::Rbfn(centers, weights, Eigen::Vector3d(0, 0, 300), 130.0);
+}
+
+control::ReachControllerOptions controller_options(bool pointing) {
+  control::ReachControllerOptions o;
+  o.itga.limits.lower = Eigen::VectorXd::Constant(6, -kLimitDeg);
+  o.itga.limits.upper = Eigen::VectorXd::Constant(6, kLimitDeg);
+  if (pointing) o.pointing = control::TruncationOptions{};
+  return o;
+}
+
+int64_t handled(const apps::ReachNodeCounters& c) {
+  return c.joint_states + c.targets + c.hands + c.stereo_pairs + c.stale + c.out_of_order + c.from_future + c.invalid;
+}
+
+void check_command(const std::vector<uint8_t>& bytes) {
+  const auto cmd = runtime::decode_message<nico_lcm::joint_command_t>(bytes.data(), bytes.size());
+  if (cmd.name != apps::default_reach_joints() || cmd.position.size() != cmd.name.size())
+    fuzz::fail("joint command for the wrong joints");
+  for (const double p : cmd.position)
+    if (!(std::abs(p) <= kLimitDeg * M_PI / 180.0 + 1e-9))
+      fuzz::fail("joint command " + std::to_string(p) + " rad is non-finite or beyond the limits");
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
+  static const learning::Rbfn model = small_model();
+  static const vision::StereoRig rig = vision::StereoRig::nico_default(32, 24);
+  static const std::vector<std::string> channels = {runtime::kJointStateChannel, runtime::kTargetChannel,
+                                                    runtime::kHandChannel, runtime::kStereoChannel};
+  auto records = fuzz::split_records(data, size);
+  control::ReachController controller(model, controller_options(size % 2 == 1));  // odd sizes: with pointing
+  runtime::LcmBus bus("memq://");
+  apps::ReachNode node(controller, bus);
+  node.set_stereo_rig(rig);
+  bus.subscribe(runtime::kJointCommandChannel,
+                [](const std::string&, const std::vector<uint8_t>& b) { check_command(b); });
+  const auto drain = [&] {
+    while (bus.handle(0)) {
+    }
+  };
+  for (auto& r : records) {
+    const std::size_t which = r.channel % (channels.size() + 1);
+    if (which == channels.size()) {
+      node.tick(runtime::now_utime());
+      drain();
+      continue;
+    }
+    fuzz::restamp(r);
+    const int64_t before = handled(node.counters()), invalid = node.counters().invalid;
+    bus.publish(channels[which], r.bytes.data(), r.bytes.size());
+    drain();
+    if (handled(node.counters()) != before + 1) fuzz::fail("a " + channels[which] + " message was not counted once");
+    if (node.counters().invalid != invalid && node.last_error().empty()) fuzz::fail("rejected without a reason");
+  }
+  return 0;
+}

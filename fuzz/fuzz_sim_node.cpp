@@ -1,0 +1,52 @@
+/// nico-sim's node (cpp/apps/sim_node) fed a stream of fuzzed NICO_MOTOR_COMMAND, NICO_JOINT_COMMAND,
+/// NICO_SCENE_COMMAND and NICO_JOINT_CALIBRATION messages and ticks, over an in-process LCM bus, on the reaching
+/// scene. Properties: no crash, no sanitizer report, no exception out of the node; every message is counted exactly
+/// once (applied, stale/out of order/from the future, or invalid with a reason).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app_paths.hpp"
+#include "fuzz_util.hpp"
+#include "nico/runtime/channels.hpp"
+#include "nico/runtime/lcm_bus.hpp"
+#include "sim_node.hpp"
+
+namespace {
+
+using namespace nico;
+
+int64_t handled(const apps::SimNodeCounters& c) {
+  return c.motor_commands + c.joint_commands + c.scene_commands + c.calibrations + c.rejected();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
+  static const std::vector<std::string> channels = {runtime::kMotorCommandChannel, runtime::kJointCommandChannel,
+                                                    runtime::kSceneCommandChannel, runtime::kJointCalibrationChannel};
+  auto records = fuzz::split_records(data, size);
+  sim::Simulator sim(apps::scene_path("reach"));  // a fresh robot per input: crashes reproduce from the input alone
+  runtime::LcmBus bus("memq://");
+  apps::SimNode node(sim, bus);
+  const auto drain = [&] {
+    while (bus.handle(0)) {
+    }
+  };
+  for (auto& r : records) {
+    const std::size_t which = r.channel % (channels.size() + 1);
+    if (which == channels.size()) {
+      node.tick(runtime::now_utime());
+      drain();
+      continue;
+    }
+    fuzz::restamp(r);
+    const int64_t before = handled(node.counters()), invalid = node.counters().invalid;
+    bus.publish(channels[which], r.bytes.data(), r.bytes.size());
+    drain();
+    if (handled(node.counters()) != before + 1) fuzz::fail("a " + channels[which] + " message was not counted once");
+    if (node.counters().invalid != invalid && node.last_error().empty()) fuzz::fail("rejected without a reason");
+  }
+  return 0;
+}
