@@ -17,7 +17,7 @@ import time
 from collections.abc import Callable
 from pathlib import Path
 
-from nico.paths import _resource_dir
+from nico.paths import bench_dir
 
 GP_MISSING = (
     "scikit-learn is not installed: the GP baseline of rbfn is skipped (make bench installs .[bench])"
@@ -130,7 +130,7 @@ def run_one(name: str, quick: bool) -> dict:
         if bench.script is None:
             command = [a.replace("{tmp}", tmp) for a in bench.arguments(quick)]
         else:
-            command = [sys.executable, str(_resource_dir("bench") / bench.script), *bench.arguments(quick)]
+            command = [sys.executable, str(bench_dir() / bench.script), *bench.arguments(quick)]
         start = time.perf_counter()
         out = subprocess.run(command, capture_output=True, text=True, cwd=tmp)
         wall = time.perf_counter() - start

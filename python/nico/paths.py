@@ -25,6 +25,11 @@ def lcmtypes_dir() -> Path:
     return _resource_dir("lcmtypes")
 
 
+def bench_dir() -> Path:
+    """The folder of the benchmark scripts (bench/; a source checkout only)."""
+    return _resource_dir("bench")
+
+
 def scene_path(name: str = "reach") -> Path:
     """Path of models/nico/scene_<name>.xml; raises FileNotFoundError listing the scenes there are."""
     path = models_dir() / "nico" / f"scene_{name}.xml"
