@@ -17,6 +17,9 @@
   the eye frame (world -x), the reference head pose of thesis §6.2. Its eyes are
   level with the robot's eyes (Y = 0) and centred between them (X = 22.5 mm),
   1.10 m away (head centre at Z = 1.10 m).
+  Its blue irises and the orange and red discs on the nose tip and the mouth
+  are the facial features the robot's head-pose estimator finds by colour
+  (python/nico/head_pose.py reads their positions and colours from here).
 -->
 <mujoco model="nico_scene_joint_attention">
   <include file="nico.xml"/>
@@ -61,7 +64,13 @@
     <material name="lips" rgba="0.70 0.36 0.36 1"/>
     <material name="hair" rgba="0.22 0.15 0.10 1"/>
     <material name="sclera" rgba="0.97 0.97 0.97 1" specular="0.5" shininess="0.8"/>
-    <material name="iris" rgba="0.12 0.07 0.04 1" specular="0.6" shininess="0.9"/>
+    <!-- Facial features the robot's head-pose estimator finds by colour (python/nico/head_pose.py):
+         saturated hues in the gaps between the object and ball presets (blue 232, orange 37 and red
+         356 deg; presets at 15, 60, 90, 120, 165, 210, 255, 300, 336 deg). The red mouth marker sits in
+         the lips so its edge pixels blend toward the lips' hue (0 deg), not into a preset. -->
+    <material name="iris" rgba="0.08 0.2 0.95 1" specular="0.6" shininess="0.9"/>
+    <material name="nose_tip" rgba="1 0.62 0 1" specular="0.2"/>
+    <material name="mouth_mark" rgba="1 0 0.067 1" specular="0.2"/>
     <material name="shirt" rgba="0.38 0.42 0.48 1"/>
     <material name="chair" rgba="0.30 0.28 0.26 1"/>
   </asset>
@@ -117,15 +126,20 @@
       <geom name="caregiver_hair" class="prop" type="ellipsoid" size="0.10 0.083 0.095" pos="-0.02 0 0.045" material="hair"/>
       <geom name="caregiver_left_ear" class="prop" type="ellipsoid" size="0.012 0.01 0.028" pos="-0.005 0.078 0.005" material="skin_dark"/>
       <geom name="caregiver_right_ear" class="prop" type="ellipsoid" size="0.012 0.01 0.028" pos="-0.005 -0.078 0.005" material="skin_dark"/>
-      <!-- Eyes: white sclera with a dark iris+pupil disc in front. -->
+      <!-- Eyes: white sclera with a thin blue iris disc in front of it, clear of the sclera everywhere so
+           its whole outline shows from any view the caregiver takes (its image centroid is its centre). -->
       <geom name="caregiver_left_sclera" class="prop" type="sphere" size="0.012" pos="0.084 0.032 0.02" material="sclera"/>
       <geom name="caregiver_right_sclera" class="prop" type="sphere" size="0.012" pos="0.084 -0.032 0.02" material="sclera"/>
-      <geom name="caregiver_left_eye" class="prop" type="ellipsoid" size="0.002 0.0055 0.0055" pos="0.0948 0.032 0.02" material="iris"/>
-      <geom name="caregiver_right_eye" class="prop" type="ellipsoid" size="0.002 0.0055 0.0055" pos="0.0948 -0.032 0.02" material="iris"/>
+      <geom name="caregiver_left_eye" class="prop" type="ellipsoid" size="0.001 0.0055 0.0055" pos="0.0955 0.032 0.02" material="iris"/>
+      <geom name="caregiver_right_eye" class="prop" type="ellipsoid" size="0.001 0.0055 0.0055" pos="0.0955 -0.032 0.02" material="iris"/>
       <geom name="caregiver_left_brow" class="prop" type="capsule" fromto="0.092 0.018 0.043 0.087 0.048 0.045" size="0.003" material="hair"/>
       <geom name="caregiver_right_brow" class="prop" type="capsule" fromto="0.092 -0.018 0.043 0.087 -0.048 0.045" size="0.003" material="hair"/>
       <geom name="caregiver_nose" class="prop" type="ellipsoid" size="0.016 0.011 0.022" pos="0.098 0 -0.012" material="skin_dark"/>
       <geom name="caregiver_mouth" class="prop" type="ellipsoid" size="0.004 0.022 0.006" pos="0.088 0 -0.052" material="lips"/>
+      <!-- Head-pose markers: thin discs facing +x on the nose tip and the middle of the mouth, their rims
+           clear of the nose and lips (like the irises, fully visible). -->
+      <geom name="caregiver_nose_tip" class="prop" type="ellipsoid" size="0.0008 0.004 0.004" pos="0.1142 0 -0.012" material="nose_tip"/>
+      <geom name="caregiver_mouth_mark" class="prop" type="ellipsoid" size="0.0008 0.004 0.004" pos="0.0922 0 -0.052" material="mouth_mark"/>
       <site name="caregiver_gaze" pos="0.1 0 0.02" zaxis="1 0 0" size="0.003" rgba="1 1 1 0.5" group="4"/>
     </body>
   </worldbody>

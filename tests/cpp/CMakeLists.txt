@@ -35,6 +35,9 @@ nico_add_gtest(test_vision vision/test_camera_model.cpp vision/test_camera_io.cp
   vision/test_stereo_pipeline.cpp)
 target_link_libraries(test_vision PRIVATE nico::vision)
 
+nico_add_gtest(test_head_pose vision/test_head_pose.cpp)
+target_link_libraries(test_head_pose PRIVATE nico::vision)
+
 nico_add_gtest(test_control control/test_itga.cpp control/test_pointing.cpp control/test_reach_controller.cpp
   control/test_gyro_integrator.cpp)
 target_link_libraries(test_control PRIVATE nico::control)

@@ -11,7 +11,9 @@ add_library(nico_vision STATIC
   sphere_projection.cpp
   analytic_perception.cpp
   stereo_pipeline.cpp
-  synthetic.cpp)
+  synthetic.cpp
+  facial_features.cpp
+  head_pose.cpp)
 add_library(nico::vision ALIAS nico_vision)
 target_include_directories(nico_vision PUBLIC ${PROJECT_SOURCE_DIR}/cpp)
 target_link_libraries(nico_vision PUBLIC Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d)
