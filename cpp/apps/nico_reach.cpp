@@ -50,7 +50,8 @@ void usage(std::ostream& out) {
          "  --stereo-rig PATH     stereo rig YAML: find the hand ball in NICO_STEREO pairs (visual feedback)\n"
          "  --rate HZ             loop rate (default 10)\n"
          "  --max-age S           reject messages older than S seconds by their utime (default 0.5)\n"
-         "  --watchdog S          hold (command nothing) when the newest joint state is older (default 0.3)\n"
+         "  --watchdog S          hold (command nothing; status step_size 0) when the newest joint state is\n"
+         "                        older (default 0.3)\n"
          "  --retarget-mm MM      a target moving less than this does not restart the reach (default 1)\n"
          "  --lcm-url URL         LCM URL (default: $LCM_DEFAULT_URL, else LCM's default)\n"
          "  --duration S          stop after S seconds of wall time (default: until SIGINT/SIGTERM)\n"
@@ -93,6 +94,7 @@ void print_json(const nico::runtime::LoopStatistics& s, const nico::apps::ReachN
       << ", \"joint_states\": " << c.joint_states << ", \"targets\": " << c.targets
       << ", \"rejected_targets\": " << c.rejected_targets << ", \"hands\": " << c.hands
       << ", \"stereo_pairs\": " << c.stereo_pairs << ", \"hands_seen\": " << c.hands_seen
+      << ", \"corrupt_pairs\": " << c.corrupt_pairs << ", \"blind_steps\": " << c.blind_steps
       << ", \"commands\": " << c.commands << ", \"watchdog_trips\": " << c.watchdog_trips
       << ", \"holding\": " << (node.holding() ? "true" : "false") << ", \"state\": \""
       << nico::control::to_string(controller.state()) << "\", \"steps\": " << t.steps

@@ -1,10 +1,12 @@
 /// nico-sim: the simulated robot as a standalone LCM node, in real time at 10 Hz. Publishes
 /// NICO_JOINT_STATE, NICO_IMU and NICO_MOTOR_INFO (and NICO_LOOP_STATS once a second); obeys
 /// NICO_MOTOR_COMMAND (raw counts), NICO_JOINT_COMMAND (once calibrated), NICO_SCENE_COMMAND
-/// and NICO_JOINT_CALIBRATION. Stale and out-of-order commands are rejected and counted.
+/// and NICO_JOINT_CALIBRATION. Stale and out-of-order commands are rejected and counted; joint
+/// commands beyond the joint ranges are clamped; joints whose joint commands stop are held.
 
 #include <csignal>
 #include <cstdlib>
+#include <iomanip>
 #include <iostream>
 #include <nico_lcm/loop_stats_t.hpp>
 #include <sstream>
@@ -37,12 +39,14 @@ void usage(std::ostream& out) {
          "  --gyro-noise SIGMA    gyro white noise per axis [rad/s] (default 0)\n"
          "  --gyro-bias X,Y,Z     gyro bias [rad/s] (default 0,0,0)\n"
          "  --max-age S           reject commands older than S seconds (default 0.5)\n"
+         "  --watchdog S          hold a joint when its newest NICO_JOINT_COMMAND is older (default 0.3; 0 = off)\n"
          "  --calibrate           calibrate the encoders at start (lock-step, before real time)\n"
          "  --joints PATH         joint table for --calibrate (default models/nico/joints.csv)\n"
          "  --stereo-rate HZ      publish peripheral stereo pairs on NICO_STEREO, per simulated second\n"
          "                        (0 = off, the default; at most the 10 Hz tick rate)\n"
          "  --stereo-size WxH     stereo image size: 80x60, 160x120, 320x240 (default) or 640x480\n"
-         "  --quiet               no start and end report\n";
+         "  --quiet               no start and end report\n"
+         "  --json                at exit print one JSON object as the last stdout line (counters, timing in ms)\n";
 }
 
 bool parse_vector3(const std::string& text, Eigen::Vector3d& out) {
@@ -52,12 +56,25 @@ bool parse_vector3(const std::string& text, Eigen::Vector3d& out) {
   return in && c1 == ',' && c2 == ',' && in.peek() == EOF;
 }
 
+void print_json(const nico::runtime::LoopStatistics& s, const nico::apps::SimNodeCounters& c) {
+  std::ostringstream out;
+  out << std::setprecision(6) << "{\"node\": \"nico-sim\", \"ticks\": " << s.ticks
+      << ", \"deadline_misses\": " << s.deadline_misses << ", \"tick_compute_p50_ms\": " << s.compute_p50 * 1e3
+      << ", \"tick_compute_p99_ms\": " << s.compute_p99 * 1e3 << ", \"loop_jitter_p99_ms\": " << s.jitter_p99 * 1e3
+      << ", \"stale\": " << c.stale << ", \"out_of_order\": " << c.out_of_order
+      << ", \"from_future\": " << c.from_future << ", \"invalid\": " << c.invalid
+      << ", \"motor_commands\": " << c.motor_commands << ", \"joint_commands\": " << c.joint_commands
+      << ", \"scene_commands\": " << c.scene_commands << ", \"calibrations\": " << c.calibrations
+      << ", \"clamped\": " << c.clamped << ", \"watchdog_trips\": " << c.watchdog_trips << "}";
+  std::cout << out.str() << std::endl;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string url, scene = "reach", joints_path, stereo_size = "320x240";
-  double duration = 0.0, speed = 1.0, max_age = 0.5, stereo_rate = 0.0;
-  bool calibrate = false, quiet = false;
+  double duration = 0.0, speed = 1.0, max_age = 0.5, watchdog = 0.3, stereo_rate = 0.0;
+  bool calibrate = false, quiet = false, json = false;
   nico::sim::SimOptions options;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -82,6 +99,8 @@ int main(int argc, char** argv) {
         if (!parse_vector3(argv[++i], options.gyro.bias)) throw std::invalid_argument("expected X,Y,Z");
       } else if (arg == "--max-age" && has_value) {
         max_age = std::stod(argv[++i]);
+      } else if (arg == "--watchdog" && has_value) {
+        watchdog = std::stod(argv[++i]);
       } else if (arg == "--calibrate") {
         calibrate = true;
       } else if (arg == "--joints" && has_value) {
@@ -92,6 +111,8 @@ int main(int argc, char** argv) {
         stereo_size = argv[++i];
       } else if (arg == "--quiet") {
         quiet = true;
+      } else if (arg == "--json") {
+        json = true;
       } else {
         std::cerr << "nico-sim: unknown or incomplete argument '" << arg << "'\n";
         usage(std::cerr);
@@ -102,8 +123,8 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (!(speed > 0) || !(max_age > 0)) {
-    std::cerr << "nico-sim: --speed and --max-age must be > 0\n";
+  if (!(speed > 0) || !(max_age > 0) || !(watchdog >= 0)) {
+    std::cerr << "nico-sim: --speed and --max-age must be > 0, --watchdog >= 0\n";
     return 2;
   }
   nico::sim::Resolution stereo_resolution;
@@ -124,6 +145,7 @@ int main(int argc, char** argv) {
     nico::runtime::LcmBus bus(url);
     nico::apps::SimNodeOptions node_options;
     node_options.freshness.max_age_us = static_cast<int64_t>(max_age * 1e6);
+    node_options.watchdog_us = static_cast<int64_t>(watchdog * 1e6);
     nico::apps::SimNode node(sim, bus, node_options);
     if (calibrate) {
       const auto table =
@@ -157,16 +179,17 @@ int main(int argc, char** argv) {
         bus.publish(nico::runtime::kLoopStatsChannel, bytes.data(), bytes.size());
       }
     }
-    if (!quiet) {
-      const auto s = executor.statistics();
-      const auto& c = node.counters();
+    const auto s = executor.statistics();
+    const auto& c = node.counters();
+    if (!quiet)
       std::cout << "nico-sim: " << s.ticks << " ticks, " << s.deadline_misses << " deadline misses, compute p50 "
                 << s.compute_p50 * 1e3 << " ms p99 " << s.compute_p99 * 1e3 << " ms; commands: motor "
                 << c.motor_commands << ", joint " << c.joint_commands << ", scene " << c.scene_commands
                 << ", calibrations " << c.calibrations << "; rejected: stale " << c.stale << ", out of order "
-                << c.out_of_order << ", from the future " << c.from_future << ", invalid " << c.invalid
+                << c.out_of_order << ", from the future " << c.from_future << ", invalid " << c.invalid << "; clamped "
+                << c.clamped << ", watchdog trips " << c.watchdog_trips
                 << (node.last_error().empty() ? "" : " (last: " + node.last_error() + ")") << std::endl;
-    }
+    if (json) print_json(s, c);
   } catch (const std::exception& e) {
     std::cerr << "nico-sim: " << e.what() << "\n";
     return 1;

@@ -8,6 +8,7 @@
 #include <nico_lcm/stereo_image_t.hpp>
 #include <opencv2/core.hpp>
 #include <stdexcept>
+#include <utility>
 
 #include "nico/runtime/channels.hpp"
 #include "nico/runtime/clock.hpp"
@@ -38,11 +39,19 @@ void publish(runtime::LcmBus& bus, const std::string& channel, const Message& ms
 
 /// An rgb8 image_t as a CV_8UC3 view of its bytes; throws DecodeError if it is not one.
 cv::Mat view(const nico_lcm::image_t& image) {
-  if (image.pixel_format != "rgb8" || image.width <= 0 || image.height <= 0 || image.row_stride < 3 * image.width ||
+  if (image.pixel_format != "rgb8" || image.width <= 0 || image.height <= 0 ||
+      image.row_stride < int64_t{3} * image.width ||  // 64-bit: 3 * a fuzzed width overflowed int
       static_cast<int64_t>(image.data.size()) < static_cast<int64_t>(image.row_stride) * image.height)
     throw runtime::DecodeError("stereo_image_t: expected rgb8 frames whose data fill width x height");
   return cv::Mat(image.height, image.width, CV_8UC3, const_cast<uint8_t*>(image.data.data()),
                  static_cast<std::size_t>(image.row_stride));
+}
+
+/// The pair's frames as views; throws DecodeError unless both are rgb8 frames of one size.
+std::pair<cv::Mat, cv::Mat> views(const nico_lcm::stereo_image_t& pair) {
+  cv::Mat left = view(pair.left), right = view(pair.right);
+  if (left.size() != right.size()) throw runtime::DecodeError("stereo_image_t: left and right sizes differ");
+  return {left, right};
 }
 
 }  // namespace
@@ -150,10 +159,12 @@ void ReachNode::on_stereo(const std::vector<uint8_t>& bytes) {
   try {
     auto pair = std::make_unique<nico_lcm::stereo_image_t>(
         runtime::decode_message<nico_lcm::stereo_image_t>(bytes.data(), bytes.size()));
+    views(*pair);  // a corrupt pair is rejected on arrival, not left pending
     if (!fresh(stereo_fresh_, pair->utime)) return;
     ++counters_.stereo_pairs;
     pending_pair_ = std::move(pair);  // processed at the next tick, inside its compute time
   } catch (const std::exception& e) {
+    ++counters_.corrupt_pairs;
     reject(e.what());
   }
 }
@@ -161,8 +172,7 @@ void ReachNode::on_stereo(const std::vector<uint8_t>& bytes) {
 void ReachNode::perceive_hand() {
   const auto pair = std::move(pending_pair_);
   try {
-    const cv::Mat left = view(pair->left), right = view(pair->right);
-    if (left.size() != right.size()) throw runtime::DecodeError("stereo_image_t: left and right sizes differ");
+    const auto [left, right] = views(*pair);
     if (!pipeline_ || pipeline_->rig().left().width() != left.cols || pipeline_->rig().left().height() != left.rows)
       pipeline_ = std::make_unique<vision::StereoPipeline>(rig_->scaled_to(left.cols, left.rows));
     const vision::StereoObservation seen = pipeline_->locate(left, right, kHandObject);
@@ -196,6 +206,7 @@ void ReachNode::tick(int64_t utime) {
   last_ = controller_.tick(*theta_deg_, hand);
   if (!last_.error.empty()) last_error_ = last_.error;
   if (last_.moved) publish_command(utime);
+  if (rig_ && last_.moved && !last_.visual_feedback) ++counters_.blind_steps;
   publish_status(utime);
 }
 
@@ -222,7 +233,7 @@ void ReachNode::publish_status(int64_t utime) {
     status.predicted[i] = last_.predicted(i) / 1000.0;
   }
   status.distance = last_.distance / 1000.0;
-  status.step_size = controller_.options().itga.step_size / 1000.0;
+  status.step_size = holding_ ? 0.0 : controller_.options().itga.step_size / 1000.0;
   status.condition_number = last_.condition_number;
   status.visual_feedback = last_.visual_feedback;
   publish(bus_, runtime::kReachStatusChannel, status);

@@ -2,7 +2,9 @@
 /// The reaching controller as an LCM node (the heart of nico-reach): takes the arm's joint state, the target,
 /// and optionally the perceived hand (NICO_HAND, or found in NICO_STEREO pairs) when they pass the freshness
 /// check; each tick runs one ReachController iteration and publishes the joint command and the reach status.
-/// A watchdog holds (commands nothing) while no fresh joint state has arrived for a while.
+/// A watchdog holds (commands nothing) while no fresh joint state has arrived for a while; its status then
+/// reports a step bound (step_size) of 0. Without a perceived hand (no pair, a corrupt one, the hand out of
+/// view) a step uses the forward model's prediction instead, as the thesis does: it goes on blind.
 
 #include <cstdint>
 #include <memory>
@@ -36,6 +38,8 @@ struct ReachNodeOptions {
 struct ReachNodeCounters : runtime::RejectionCounts {
   int64_t joint_states = 0, targets = 0, hands = 0, stereo_pairs = 0;  ///< accepted messages
   int64_t hands_seen = 0;        ///< stereo pairs in which the hand ball was triangulated
+  int64_t corrupt_pairs = 0;     ///< stereo pairs rejected as undecodable or malformed (also counted invalid)
+  int64_t blind_steps = 0;       ///< steps taken on the model's prediction although vision is on (no hand seen)
   int64_t commands = 0;          ///< joint commands published
   int64_t rejected_targets = 0;  ///< non-finite targets
   int64_t invalid = 0;           ///< rejected: malformed, uncalibrated, missing joints, wrong frame size

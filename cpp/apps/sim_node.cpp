@@ -1,5 +1,6 @@
 #include "sim_node.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <nico_lcm/imu_t.hpp>
@@ -40,7 +41,8 @@ SimNode::SimNode(sim::Simulator& sim, runtime::LcmBus& bus, SimNodeOptions optio
       motor_fresh_(options.freshness),
       joint_fresh_(options.freshness),
       scene_fresh_(options.freshness),
-      calibration_fresh_(options.freshness) {
+      calibration_fresh_(options.freshness),
+      commanded_utime_(sim.motors().num_joints(), -1) {
   using Bytes = std::vector<uint8_t>;
   bus_.subscribe(runtime::kMotorCommandChannel, [this](const std::string&, const Bytes& b) { on_motor_command(b); });
   bus_.subscribe(runtime::kJointCommandChannel, [this](const std::string&, const Bytes& b) { on_joint_command(b); });
@@ -73,6 +75,7 @@ void SimNode::on_motor_command(const std::vector<uint8_t>& bytes) {
         motors.stop(joints[i]);
       else
         motors.command(joints[i], msg.target_counts[i], msg.max_velocity[i], msg.max_effort[i]);
+      commanded_utime_[joints[i]] = -1;  // raw counts (calibration, one long move) are not watched
     }
     ++counters_.motor_commands;
   } catch (const std::exception& e) {
@@ -90,15 +93,24 @@ void SimNode::on_joint_command(const std::vector<uint8_t>& bytes) {
     auto& motors = sim_.motors();
     std::vector<int> joints;
     std::vector<int64_t> targets;
+    int64_t clamped = 0;
     for (std::size_t i = 0; i < n; ++i) {
-      joints.push_back(motors.joint_index(msg.name[i]));
-      targets.push_back(calibration_->counts(msg.name[i], msg.position[i]));
+      const int j = motors.joint_index(msg.name[i]);
+      if (!std::isfinite(msg.position[i]))
+        return reject("joint_command_t: non-finite position for '" + msg.name[i] + "'");
+      const auto& range = sim_.original_joints()[j];
+      const double position = std::clamp(msg.position[i], range.range_min, range.range_max);
+      if (position != msg.position[i]) ++clamped;
+      joints.push_back(j);
+      targets.push_back(calibration_->counts(msg.name[i], position));
     }
     if (!fresh(joint_fresh_, msg.utime)) return;
     for (std::size_t i = 0; i < n; ++i) {
       const double velocity = msg.max_velocity[i] * std::abs(motors.counts_per_unit(joints[i]));
       motors.command(joints[i], targets[i], velocity, msg.max_effort[i]);
+      commanded_utime_[joints[i]] = msg.utime;
     }
+    counters_.clamped += clamped;
     ++counters_.joint_commands;
   } catch (const std::exception& e) {
     reject(e.what());
@@ -132,7 +144,22 @@ void SimNode::on_calibration(const std::vector<uint8_t>& bytes) {
 
 void SimNode::set_calibration(const drivers::CalibratedJoints& joints) { calibration_ = joints; }
 
+void SimNode::watchdog(int64_t utime) {
+  if (options_.watchdog_us <= 0) return;
+  bool tripped = false;
+  for (std::size_t j = 0; j < commanded_utime_.size(); ++j) {
+    if (commanded_utime_[j] < 0 || utime - commanded_utime_[j] <= options_.watchdog_us) continue;
+    sim_.motors().stop(static_cast<int>(j));  // ends the move: holds where the joint is now
+    commanded_utime_[j] = -1;
+    tripped = true;
+  }
+  if (!tripped) return;
+  ++counters_.watchdog_trips;
+  last_error_ = "watchdog: no joint command for " + std::to_string(options_.watchdog_us / 1000) + " ms; holding";
+}
+
 void SimNode::tick(int64_t utime) {
+  watchdog(utime);
   sim_.tick();
   publish_state(utime);
   if (options_.info_every_ticks > 0 && ticks_ % options_.info_every_ticks == 0) publish_motor_info(utime);

@@ -1,7 +1,8 @@
 #pragma once
 /// The simulated robot as an LCM node (the heart of nico-sim): applies incoming motor, joint,
 /// scene and calibration messages that pass the freshness check, steps the Simulator one tick
-/// at a time, and publishes joint state, IMU and motor info.
+/// at a time, and publishes joint state, IMU and motor info. Joint commands beyond a joint's range
+/// are clamped to it; a watchdog stops (holds) joints whose joint-command stream has gone quiet.
 
 #include <cstdint>
 #include <functional>
@@ -19,6 +20,9 @@ namespace nico::apps {
 struct SimNodeOptions {
   runtime::FreshnessOptions freshness;  ///< for every incoming channel
   int info_every_ticks = 10;            ///< motor info once a second at 10 Hz
+  /// Hold a joint once its newest joint command is older than this [us]; 0 = never. Motor commands are not
+  /// watched.
+  int64_t watchdog_us = 300000;
 };
 
 /// What the node has received, by outcome.
@@ -27,7 +31,9 @@ struct SimNodeCounters : runtime::RejectionCounts {
   int64_t joint_commands = 0;
   int64_t scene_commands = 0;
   int64_t calibrations = 0;
-  int64_t invalid = 0;  ///< rejected: malformed, unknown joint or body, or not calibrated yet
+  int64_t invalid = 0;         ///< rejected: malformed, non-finite, unknown joint or body, or not calibrated yet
+  int64_t clamped = 0;         ///< joint-command positions beyond the joint's range, clamped to it
+  int64_t watchdog_trips = 0;  ///< ticks at which the watchdog stopped joints whose commands went quiet
   int64_t rejected() const { return stale + out_of_order + from_future + invalid; }
 };
 
@@ -40,7 +46,8 @@ class SimNode {
   /// Subscribes on `bus`; `sim` and `bus` must outlive the node.
   SimNode(sim::Simulator& sim, runtime::LcmBus& bus, SimNodeOptions options = {});
 
-  /// Steps the simulation one tick, then publishes its state stamped `utime` [us].
+  /// Holds the joints whose joint commands went quiet (the watchdog), steps the simulation one tick, then
+  /// publishes its state stamped `utime` [us].
   void tick(int64_t utime);
   /// Publishes NICO_JOINT_STATE and NICO_IMU for the current state.
   void publish_state(int64_t utime);
@@ -60,11 +67,13 @@ class SimNode {
   void on_scene_command(const std::vector<uint8_t>& bytes);
   void on_calibration(const std::vector<uint8_t>& bytes);
   void reject(const std::string& why);
+  void watchdog(int64_t utime);
 
   sim::Simulator& sim_;
   runtime::LcmBus& bus_;
   SimNodeOptions options_;
   runtime::FreshnessCheck motor_fresh_, joint_fresh_, scene_fresh_, calibration_fresh_;
+  std::vector<int64_t> commanded_utime_;  // per joint: utime of its newest joint command; -1: not watched
   std::optional<drivers::CalibratedJoints> calibration_;
   std::vector<int64_t> previous_counts_;
   std::vector<TickHook> hooks_;

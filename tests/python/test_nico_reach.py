@@ -7,7 +7,6 @@ publishes a reachable target, then a second one and a NaN target in the middle o
 simulator's truth is not on LCM: the assertions read NICO_REACH_STATUS and NICO_JOINT_COMMAND.
 """
 
-import csv
 import json
 import math
 import subprocess
@@ -16,11 +15,10 @@ import textwrap
 
 import numpy as np
 import pytest
-from nico import Rbfn, scene_path
+from lcm_processes import BIN, URL, in_namespace, joint_ranges, last_json, needs_namespace, train_arm_model
+from nico import scene_path
 from nico._core import sim
 from nico.kinematics import ARM_JOINTS, ArmKinematics
-from nico.paths import models_dir
-from test_nico_sim import BIN, URL, in_namespace, last_json, needs_namespace
 
 PROBE = textwrap.dedent(
     """
@@ -73,11 +71,6 @@ PROBE = textwrap.dedent(
 )
 
 
-def joint_ranges() -> dict[str, tuple[float, float]]:
-    with open(models_dir() / "nico" / "joints.csv") as f:
-        return {r["name"]: (float(r["range_min"]), float(r["range_max"])) for r in csv.DictReader(f)}
-
-
 @pytest.fixture(scope="module")
 def arm():
     """Exact kinematics with the body at nico-sim's power-on posture (the home keyframe)."""
@@ -86,12 +79,7 @@ def arm():
 
 @pytest.fixture(scope="module")
 def model_file(arm, tmp_path_factory):
-    rng = np.random.default_rng(5)
-    X = arm.random_posture_deg(rng, 400)
-    Y = np.array([arm(q) for q in X])
-    path = tmp_path_factory.mktemp("reach") / "arm.rbfn"
-    Rbfn.fit_ols(X, Y, 130.0, 2.0).save(path)
-    return path
+    return train_arm_model(arm, tmp_path_factory.mktemp("reach") / "arm.rbfn")
 
 
 def test_help_names_every_option():

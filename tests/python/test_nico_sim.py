@@ -4,48 +4,27 @@ rejects (and counts) stale and out-of-order ones; LcmMotorDriver calibration ove
 private network namespace gives the same references as in-process."""
 
 import json
-import shutil
 import subprocess
 import sys
 import textwrap
-from pathlib import Path
 
 import pytest
-
-BIN = Path(sys.executable).parent
-URL = "udpm://239.255.76.67:7667?ttl=0"
-NAMESPACE_SETUP = "set -e; ip link set lo up; ip link set lo multicast on; ip route add 239.0.0.0/8 dev lo\n"
-
-
-def _namespace_available() -> bool:
-    if not shutil.which("unshare") or not shutil.which("ip"):
-        return False
-    return subprocess.run(["unshare", "-n", "true"], capture_output=True).returncode == 0
-
-
-needs_namespace = pytest.mark.skipif(
-    not _namespace_available(), reason="cannot create a private network namespace (unshare -n)"
-)
-
-
-def in_namespace(script: str, timeout: float = 90) -> subprocess.CompletedProcess:
-    """Runs a bash script inside a private network namespace with multicast on its loopback."""
-    return subprocess.run(
-        ["unshare", "-n", "bash", "-c", NAMESPACE_SETUP + script],
-        capture_output=True,
-        text=True,
-        timeout=timeout,
-    )
-
-
-def last_json(text: str) -> dict:
-    return json.loads(text.strip().splitlines()[-1])
+from lcm_processes import BIN, URL, in_namespace, last_json, needs_namespace
 
 
 def test_help_names_the_options():
     out = subprocess.run([BIN / "nico-sim", "--help"], capture_output=True, text=True, timeout=10)
     assert out.returncode == 0
-    for option in ("--lcm-url", "--duration", "--seed", "--speed", "--stereo-rate", "--gyro-noise"):
+    for option in (
+        "--lcm-url",
+        "--duration",
+        "--seed",
+        "--speed",
+        "--stereo-rate",
+        "--gyro-noise",
+        "--watchdog",
+        "--json",
+    ):
         assert option in out.stdout
     out = subprocess.run([BIN / "nico-calibrate", "--help"], capture_output=True, text=True, timeout=10)
     assert out.returncode == 0 and "--in-process" in out.stdout

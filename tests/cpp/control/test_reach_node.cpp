@@ -27,6 +27,7 @@ constexpr double kRad = M_PI / 180.0;
 const std::vector<std::string> kJoints = {"j0", "j1", "j2", "j3"};
 // copies: EXPECT_EQ takes references, and the generated constants have no out-of-class definition
 constexpr int8_t kIdle = nico_lcm::reach_status_t::IDLE;
+constexpr int8_t kReaching = nico_lcm::reach_status_t::REACHING;
 constexpr int8_t kConverged = nico_lcm::reach_status_t::CONVERGED;
 constexpr int8_t kRejected = nico_lcm::reach_status_t::REJECTED;
 
@@ -157,11 +158,14 @@ TEST(ReachNode, TheWatchdogHoldsWithoutFreshJointStateAndResumes) {
   r.drain();
   EXPECT_TRUE(r.node.holding());
   EXPECT_EQ(r.node.counters().watchdog_trips, 1);
-  EXPECT_EQ(r.commands.size(), 1u);  // held: nothing new commanded
+  EXPECT_EQ(r.commands.size(), 1u);               // held: nothing new commanded
+  EXPECT_EQ(r.statuses.back().step_size, 0.0);    // and the status says so
+  EXPECT_EQ(r.statuses.back().state, kReaching);  // the reach is suspended, not ended
   r.state(r.last_command_deg());
   r.tick();
   EXPECT_FALSE(r.node.holding());
   EXPECT_EQ(r.commands.size(), 2u);
+  EXPECT_GT(r.statuses.back().step_size, 0.0);
 }
 
 /// A stereo pair of the rig with the green hand ball at `hand_mm` (eye frame) on a grey background.
@@ -208,6 +212,41 @@ TEST(ReachNode, FindsTheHandInStereoPairsForVisualFeedback) {
   r.state(r.last_command_deg());
   r.tick();  // no new pair: the model's prediction again
   EXPECT_FALSE(r.statuses.back().visual_feedback);
+}
+
+TEST(ReachNode, CorruptOrMissingPairsLeaveTheReachBlindOnTheModelsPrediction) {
+  Rig r;
+  const vision::StereoRig rig = vision::StereoRig::nico_default(320, 240);
+  r.node.set_stereo_rig(rig);
+  const Eigen::Vector3d goal = r.arm.forward(Eigen::Vector4d(40, 30, 10, 60));
+  control::ReachController blind(r.arm.f(), r.arm.J(), 4, Rig::options());  // the same reach without vision
+  blind.set_target(goal);
+  r.state(Arm::mid());
+  r.target(goal);
+  const Eigen::Vector3d hand(30, 40, 300);
+  auto odd_sizes = stereo_pair(rig, hand, runtime::now_utime());
+  odd_sizes.right.width /= 2;  // left and right differ
+  odd_sizes.right.row_stride /= 2;
+  auto short_data = stereo_pair(rig, hand, runtime::now_utime() + 1);
+  short_data.left.num_data = 100;  // fewer bytes than width x height
+  short_data.left.data.resize(100);
+  const std::vector<uint8_t> garbage(64, 0xA5);
+  Eigen::VectorXd theta = Arm::mid();
+  for (int i = 0; i < 3; ++i) {  // the reach converges in three steps
+    if (i == 0) publish(r.bus, runtime::kStereoChannel, odd_sizes);
+    if (i == 1) publish(r.bus, runtime::kStereoChannel, short_data);
+    if (i == 1) r.bus.publish(runtime::kStereoChannel, garbage.data(), garbage.size());
+    r.drain();  // i == 2: no pair at all
+    r.tick();
+    ASSERT_EQ(r.commands.size(), static_cast<std::size_t>(i + 1)) << "the reach went on";
+    EXPECT_LT((r.last_command_deg() - blind.tick(theta).command).norm(), 1e-9) << "the model's prediction";
+    theta = r.last_command_deg();
+    r.state(theta);
+  }
+  EXPECT_EQ(r.node.counters().corrupt_pairs, 3);
+  EXPECT_EQ(r.node.counters().hands_seen, 0);
+  EXPECT_EQ(r.node.counters().blind_steps, 3);
+  for (const auto& status : r.statuses) EXPECT_FALSE(status.visual_feedback);
 }
 
 TEST(ReachNode, IgnoresUncalibratedOrIncompleteJointStates) {

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <nico_lcm/joint_command_t.hpp>
 #include <nico_lcm/joint_state_t.hpp>
 #include <nico_lcm/motor_command_t.hpp>
@@ -157,6 +158,81 @@ TEST(SimNode, ObeysJointAndSceneCommandsOnceCalibrated) {
   EXPECT_NEAR(s.truth().joint_position("neck_pan"), 0.3, 2e-3);
   EXPECT_NEAR(s.truth().object_positions().at("target").z(), 1.0, 1e-12);
   EXPECT_EQ(node.counters().rejected(), 0) << node.last_error();
+}
+
+nico_lcm::joint_command_t joint_command(const std::string& name, double position, double velocity, int64_t utime) {
+  nico_lcm::joint_command_t joint;
+  joint.utime = utime;
+  joint.num_joints = 1;
+  joint.name = {name};
+  joint.position = {position};
+  joint.max_velocity = {velocity};
+  joint.max_effort = {0.0};
+  return joint;
+}
+
+TEST(SimNode, ClampsJointCommandsToTheRangeAndRejectsNonFiniteOnes) {
+  sim::Simulator s(kScene);
+  const auto table = drivers::JointTable::load_csv(kJoints);
+  runtime::LcmBus bus("memq://");
+  apps::SimNode node(s, bus);
+  node.set_calibration(drivers::calibrate(s.motors(), table).joints);
+  const double high = table.at("neck_pan").range_max;
+  publish(bus, runtime::kJointCommandChannel, joint_command("neck_pan", high + 1.0, 0.0, runtime::now_utime()));
+  publish(bus, runtime::kJointCommandChannel,
+          joint_command("neck_pan", std::numeric_limits<double>::infinity(), 0.0, runtime::now_utime() + 1));
+  publish(bus, runtime::kJointCommandChannel,
+          joint_command("neck_pan", std::numeric_limits<double>::quiet_NaN(), 0.0, runtime::now_utime() + 2));
+  while (bus.handle(0)) {
+  }
+  for (int i = 0; i < 10; ++i) node.tick(runtime::now_utime());
+  EXPECT_EQ(node.counters().clamped, 1);
+  EXPECT_EQ(node.counters().invalid, 2) << "inf and NaN";
+  EXPECT_NEAR(s.truth().joint_position("neck_pan"), high, 2e-3);
+  const int pan = s.motors().joint_index("neck_pan");
+  EXPECT_FALSE(s.motors().stalled(pan)) << "commanded to the limiter, not pushed into it";
+}
+
+TEST(SimNode, TheWatchdogHoldsJointsWhoseCommandsStop) {
+  sim::Simulator s(kScene);
+  const auto table = drivers::JointTable::load_csv(kJoints);
+  runtime::LcmBus bus("memq://");
+  apps::SimNode node(s, bus);
+  node.set_calibration(drivers::calibrate(s.motors(), table).joints);
+  const int64_t t0 = runtime::now_utime();
+  publish(bus, runtime::kJointCommandChannel, joint_command("neck_pan", 1.0, 0.2, t0));  // 5 s away
+  while (bus.handle(0)) {
+  }
+  for (int i = 0; i < 3; ++i) node.tick(t0 + 100'000 * i);  // 300 ms: still moving
+  EXPECT_EQ(node.counters().watchdog_trips, 0);
+  const double before = s.truth().joint_position("neck_pan");
+  node.tick(t0 + 300'001);  // quiet for longer than 300 ms: held
+  EXPECT_EQ(node.counters().watchdog_trips, 1);
+  const double held = s.truth().joint_position("neck_pan");
+  const int pan = s.motors().joint_index("neck_pan");
+  EXPECT_LT(held - before, 0.2 * 0.1 + 1e-3);  // at most the tick in which it stopped
+  for (int i = 0; i < 10; ++i) node.tick(t0 + 400'000 + 100'000 * i);
+  EXPECT_NEAR(s.truth().joint_position("neck_pan"), held, 2e-3);
+  EXPECT_LT(held, 0.2);
+  EXPECT_EQ(node.counters().watchdog_trips, 1) << "one trip per quiet spell";
+
+  const int64_t t1 = runtime::now_utime();
+  publish(bus, runtime::kJointCommandChannel, joint_command("neck_pan", 1.0, 0.2, t1));
+  nico_lcm::motor_command_t raw;  // then raw counts take the joint over: not watched
+  raw.utime = t1 + 1;
+  raw.num_joints = 1;
+  raw.name = {"neck_pan"};
+  raw.stop = {false};
+  const int64_t start = s.motors().read(pan).counts;
+  raw.target_counts = {start + 1800};  // within the range, 0.9 s away
+  raw.max_velocity = {2000.0};
+  raw.max_effort = {0.0};
+  publish(bus, runtime::kMotorCommandChannel, raw);
+  while (bus.handle(0)) {
+  }
+  for (int i = 0; i < 10; ++i) node.tick(t1 + 100'000 * i);
+  EXPECT_EQ(node.counters().watchdog_trips, 1);
+  EXPECT_GT(std::abs(s.motors().read(pan).counts - start), 1500) << "not stopped 300 ms after the joint command";
 }
 
 TEST(LcmMotorDriver, NoRobotIsAClearTimeout) {
