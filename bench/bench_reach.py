@@ -30,19 +30,13 @@ import time
 from pathlib import Path
 
 import numpy as np
+from nico.kinematics import ARM_JOINTS
 
 TARGETS_MS = {"tick_compute_p50_ms": 2.0, "tick_compute_p99_ms": 5.0, "loop_jitter_p99_ms": 1.0}
 URL = "udpm://239.255.76.67:7667?ttl=0"
 NAMESPACE_SETUP = "set -e; ip link set lo up; ip link set lo multicast on; ip route add 239.0.0.0/8 dev lo\n"
 BIN = Path(sys.executable).parent
-JOINTS = [
-    "right_shoulder_roll",
-    "right_shoulder_pitch",
-    "right_elbow_pitch",
-    "right_lower_arm_twist",
-    "right_wrist_roll",
-    "right_wrist_twist",
-]
+JOINTS = list(ARM_JOINTS)
 HAND_MM = [40.0, 60.0, 300.0]  # where the rendered hand ball sits, eye frame
 
 

@@ -18,15 +18,9 @@ import nico_lcm
 import numpy as np
 from nico import babbling, lcm_messages, vision
 from nico._core import runtime
+from nico.kinematics import ARM_JOINTS
 
-REACH_JOINTS = [
-    "right_shoulder_roll",
-    "right_shoulder_pitch",
-    "right_elbow_pitch",
-    "right_lower_arm_twist",
-    "right_wrist_roll",
-    "right_wrist_twist",
-]
+REACH_JOINTS = list(ARM_JOINTS)
 STAMP_NOW = 1  # odd: the harness rewrites utime to now (fuzz_util.hpp restamp)
 
 

@@ -16,6 +16,7 @@ import numpy as np
 
 from nico import adult_pointing, control, reachability, reaching, vision
 from nico.babbling import BabbleDataset
+from nico.figures import pyplot, save_figure
 from nico.kinematics import ArmKinematics
 
 THESIS_NUMBERS = {
@@ -264,18 +265,9 @@ def write(result: dict, config: ReachConfig, dataset_config: dict, folder: Path)
     return files
 
 
-def _pyplot():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
-
-
 def knee_figure(model: reaching.ForwardModel, path: Path) -> Path:
     """Hidden-layer size versus margin with the two fitted lines and the chosen knee (Fig. 4.5/4.6)."""
-    plt = _pyplot()
+    plt = pyplot()
     knee = model.knee
     reached = model.sizes >= 0
     margins, sizes = model.margins[reached], model.sizes[reached]
@@ -288,15 +280,12 @@ def knee_figure(model: reaching.ForwardModel, path: Path) -> Path:
     ax.axvline(knee.margin, color="k", ls="--", lw=1, label=f"knee {knee.margin:g} mm")
     ax.set(xlabel="margin [mm]", ylabel="hidden units", title="Knee heuristic (Fig. 4.5/4.6)")
     ax.legend()
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path)
 
 
 def errors_figure(tests: dict, path: Path) -> Path:
     """Mean and median final error of each reaching test."""
-    plt = _pyplot()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(6, 3.5))
     names = [k for k in tests if k.startswith(("f~", "fJ", "protocol"))]
     ax.bar(range(len(names)), [tests[n]["mean_mm"] for n in names], label="mean")
@@ -306,25 +295,19 @@ def errors_figure(tests: dict, path: Path) -> Path:
     ax.set(ylabel="final error [mm]", title="Reaching error by ITGA variant (true arm)")
     ax.set_yscale("log")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path)
 
 
 def neck_figure(neck: dict, path: Path) -> Path:
     """Hand paths of the neck-babbled model seen from above: blind and with visual feedback (Fig. 5.4)."""
-    plt = _pyplot()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(5, 4))
     for blind, guided in zip(neck["blind_paths"], neck["paths"], strict=True):
         ax.plot(blind[:, 0], blind[:, 2], color="0.6", lw=1)
         ax.plot(guided[:, 0], guided[:, 2], color="C0", lw=1)
     ax.set(xlabel="x [mm]", ylabel="z [mm]", title="Neck-babbled model: blind (grey), feedback (Fig. 5.4)")
     ax.set_aspect("equal")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path)
 
 
 def _figures(result: dict, folder: Path) -> dict[str, Path]:
