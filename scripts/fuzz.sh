@@ -13,11 +13,12 @@ VENV=$(realpath "${NICO_VENV:-.venv}")
 export PATH=$VENV/bin:$PATH  # the venv's cmake and ninja, as the main build uses
 OUT=build/fuzz
 seconds=600
+seed=()
 harnesses=()
 while [[ $# -gt 0 ]]; do
   case $1 in
     --seconds) seconds=$2; shift 2 ;;
-    --smoke) seconds=5; shift ;;
+    --smoke) seconds=5; seed=(-seed=1); shift ;;  # a fixed seed: the suite's smoke repeats itself
     -h | --help) sed -n '2,8p' "$0"; exit 0 ;;
     -*) echo "fuzz.sh: unknown option $1" >&2; exit 2 ;;
     *) harnesses+=("$1"); shift ;;
@@ -63,7 +64,7 @@ for h in "${harnesses[@]}"; do
     continue
   fi
   # -timeout: one input that takes 10 s stalls a 10 Hz controller, so it counts as a crash
-  if nice "${cmd[@]}" -max_total_time="$seconds" -timeout=10 -print_final_stats=1 \
+  if nice "${cmd[@]}" -max_total_time="$seconds" "${seed[@]}" -timeout=10 -print_final_stats=1 \
     -artifact_prefix="$OUT/crashes/$h-" "$OUT/corpus/$h" "$OUT/seeds/$h" >"$log" 2>&1; then
     echo "fuzz: $h ok ($(grep -o 'number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*$') inputs)"
   else

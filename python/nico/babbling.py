@@ -125,7 +125,15 @@ class BabbleDataset:
                 }
         except FileNotFoundError:
             raise DatasetError(f"{path}: no such dataset file") from None
-        except (OSError, EOFError, ValueError, KeyError, zipfile.BadZipFile, zlib.error) as error:
+        except (
+            OSError,
+            EOFError,
+            ValueError,
+            KeyError,
+            NotImplementedError,
+            zipfile.BadZipFile,
+            zlib.error,
+        ) as error:
             raise DatasetError(
                 f"{path}: not a readable babbling dataset ({error})"
             ) from None  # JSON errors too
