@@ -44,15 +44,16 @@ class Subject:
     description: str = ""
 
 
-#: Five distinct subjects; measured as §6.3.1 measures, their delays pool to about N(2.08 s, 0.67 s).
+#: Five distinct subjects; measured as §6.3.1 measures (with the image-based head-pose estimator's error),
+#: their delays pool to about N(2.08 s, 0.67 s).
 SUBJECTS: dict[str, Subject] = {
     s.name: s
     for s in (
-        Subject("ada", 0.75, 0.30, 0.90, 0.04, 0.8, 3.0, 0.01, "follows the arm, done before the point is"),
-        Subject("ben", 1.95, 0.40, 0.55, 0.06, 1.2, 1.6, 0.02, "eyes first, the head late and little"),
-        Subject("cleo", 1.45, 0.35, 0.80, 0.05, 1.0, 4.0, 0.02, "slow, long dwell"),
-        Subject("dan", 1.15, 0.30, 0.85, 0.05, 0.8, 3.0, 0.03, "typical"),
-        Subject("eve", 1.25, 0.50, 0.70, 0.10, 0.6, 2.0, 0.05, "quick, erratic, sometimes the wrong object"),
+        Subject("ada", 0.62, 0.50, 0.90, 0.04, 0.8, 3.0, 0.01, "follows the arm, done before the point is"),
+        Subject("ben", 1.82, 0.60, 0.55, 0.06, 1.2, 1.6, 0.02, "eyes first, the head late and little"),
+        Subject("cleo", 1.32, 0.55, 0.80, 0.05, 1.0, 4.0, 0.02, "slow, long dwell"),
+        Subject("dan", 1.02, 0.50, 0.85, 0.05, 0.8, 3.0, 0.03, "typical"),
+        Subject("eve", 1.12, 0.70, 0.70, 0.10, 0.6, 2.0, 0.05, "quick, erratic, sometimes the wrong object"),
     )
 }
 

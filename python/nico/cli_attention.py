@@ -13,7 +13,13 @@ from nico.cli_reaching import _results_folder
 @app.command()
 def attention(
     seeds: int = typer.Option(5, help="Runs of every protocol, seeds 0..N-1 (95 % intervals over them)."),
-    pose_noise: float = typer.Option(1.5, help="Noisy-truth head-pose error, one sigma per axis [deg]."),
+    pose_noise: float = typer.Option(
+        None, help="Noisy-truth head-pose error, one sigma per axis [deg]; default: the image estimator's."
+    ),
+    pose_frames: int = typer.Option(1, help="Frames averaged into each head-pose sample (1: the thesis)."),
+    image_poses: int = typer.Option(
+        30, help="Rendered caregiver poses on which to measure the image-based estimator (0: skip)."
+    ),
     sample_delay: float = typer.Option(2.0, help="Head pose taken this long after pointing completes [s]."),
     out: str = typer.Option(None, help="Output folder (default: results/attention-<UTC timestamp>/)."),
     as_json: bool = typer.Option(False, "--json", help="Print the metrics as one JSON object (last line)."),
@@ -31,9 +37,11 @@ def attention(
     if seeds < 1:
         raise typer.BadParameter("--seeds must be at least 1")
     console = Console(stderr=as_json)
-    config = ja.AttentionConfig(pose_noise_deg=pose_noise, sample_delay_s=sample_delay)
+    config = ja.AttentionConfig(sample_delay_s=sample_delay, pose_frames=pose_frames)
+    if pose_noise is not None:
+        config.pose_noise_deg = pose_noise
     with console.status("pointing, watching, learning"):
-        result = ja.experiment(list(range(seeds)), config=config)
+        result = ja.experiment(list(range(seeds)), config=config, image_poses=image_poses)
     m = result["metrics"]
     table = Table("variant", "same subject", "across subjects", "mixed")
     table.add_row("thesis [§6.3.2]", "0.95", "0.62", "0.85")
@@ -50,6 +58,13 @@ def attention(
         f"social delay {m['social_delay_mean_s']:.2f} ± {m['social_delay_sd_s']:.2f} s (thesis 2.08 ± 0.67); "
         f"{m['sim_minutes_per_100_samples']:.1f} simulated minutes per 100 samples (thesis < 30)"
     )
+    if "head_pose_image" in m:
+        h = m["head_pose_image"]
+        console.print(
+            f"head pose from rendered 320x240 images: mean error {h['mean_deg']:.2f} deg "
+            f"(max {h['max_deg']:.2f}, {h['found_fraction']:.0%} found; target <= 3); "
+            f"the noisy-truth estimator uses {config.pose_noise_deg:g} deg per axis"
+        )
     folder = _results_folder(out, "attention")
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "metrics.json").write_text(json.dumps(m, indent=2, sort_keys=True) + "\n")

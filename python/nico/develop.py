@@ -271,7 +271,8 @@ class Development:
         self.say("joint_attention", "pointing to five simulated caregivers, learning where they look")
         seeds = [self.config.seed + k for k in range(self.attention_seeds)]
         variants = ["thesis", "eye_cue"] if self.requested.quick else None
-        result = joint_attention.experiment(seeds, variants)
+        image_poses = 10 if self.requested.quick else 50
+        result = joint_attention.experiment(seeds, variants, image_poses=image_poses)
         joint_attention.delay_figure(result["delays"], self.stage_dir("joint_attention") / "social_delay.png")
         m = result["metrics"]
         return {**m, "sim_s": 60.0 * m["sim_minutes_per_100_samples"], "samples": 100}

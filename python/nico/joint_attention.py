@@ -4,10 +4,11 @@ completes, with the object's position; an RBFN (the learning core) maps head pos
 nearest object is the answer. Evaluation follows §6.3.2: the caregiver looks at an object on its own, the
 robot waits until the head holds still, then answers.
 
-Head pose here comes from the noisy-truth estimator (the true direction turned by independent angles of
-``pose_noise_deg`` per axis: the documented error model of the fast path; estimation from rendered images
-is not built yet). Episodes run on the caregiver model's timeline at 10 frames/s; the robot's pointing
-movement takes ``point_s`` and its arm is not simulated in them yet.
+Head pose comes from the noisy-truth estimator, the fast path for sweeps: the true direction turned by
+independent angles of ``pose_noise_deg`` per axis, set to the error of the image-based estimator
+(``nico.head_pose``: facial features in the robot's foveal camera, solvePnP), which ``experiment`` measures
+on rendered images and reports beside the rates. Episodes run on the caregiver model's timeline at 10
+frames/s; the robot's pointing movement takes ``point_s`` and its arm is not simulated in them.
 """
 
 from __future__ import annotations
@@ -17,8 +18,10 @@ import math
 
 import numpy as np
 
-from nico import learning
+from nico import learning, pointing_events
 from nico.caregiver import OBJECTS_MM, SUBJECTS, Caregiver, Response, unit
+from nico.figures import pyplot, save_figure
+from nico.pointing_events import PointingEvents
 
 OBJECT_NAMES = tuple(OBJECTS_MM)
 
@@ -26,11 +29,13 @@ OBJECT_NAMES = tuple(OBJECTS_MM)
 @dataclasses.dataclass
 class AttentionConfig:
     frame_rate: float = 10.0  #: head-pose measurements per second
-    pose_noise_deg: float = 1.5  #: the noisy-truth estimator's angular error, one sigma per axis
-    #: The head pose of a sample is the mean of this many frames ending at the sampling moment (0.5 s at
-    #: 10 frames/s): the estimator's frame-to-frame noise averages out while the head holds still. 1: one
-    #: frame, as the thesis took it.
-    pose_frames: int = 5
+    #: The noisy-truth estimator's error, one sigma per axis [deg]: the image-based estimator's at 320x240
+    #: (mean angular error 0.40 deg = sigma * sqrt(pi / 2) for two independent axes).
+    pose_noise_deg: float = 0.32
+    #: The head pose of a sample is the mean of this many frames ending at the sampling moment. 1: one frame,
+    #: as the thesis took it; a noisy estimator gains from a few (its noise averages out while the head holds
+    #: still), an accurate one loses (the window reaches back into the turn).
+    pose_frames: int = 1
     sample_delay_s: float = 2.0  #: head pose taken this long after pointing completes (§6.3.1)
     box_frames: int = 20  #: box filter of the head-velocity curve (§6.3.1)
     engage_s: float = 1.0  #: look at the caregiver
@@ -127,16 +132,30 @@ def _frames(
     )
 
 
-def learning_episode(caregiver: Caregiver, config: AttentionConfig, rng: np.random.Generator) -> Episode:
+def learning_episode(
+    caregiver: Caregiver,
+    config: AttentionConfig,
+    rng: np.random.Generator,
+    events: PointingEvents,
+    number: int = 0,
+    start_s: float = 0.0,
+) -> Episode:
     """Engage, look down and pick an object, look back and point, hold until the caregiver has looked back,
-    retract. Frames from the start of the point until the caregiver's head is back."""
+    retract; the episode starts ``start_s`` into the session. The point's start, completion and retraction
+    go out on ``events``; the frames (from the start of the point until the caregiver's head is back) are
+    timed from the completion the joint-attention side receives."""
     target = str(rng.choice(OBJECT_NAMES))
     response = caregiver.respond(target, config.point_s)
     hold = max(config.sample_delay_s, response.settle_s + response.dwell_s + response.turn_s) + 0.5
+    point_start = start_s + config.engage_s + config.look_down_s + config.look_back_s
+    completion = point_start + config.point_s
+    name, position = f"obj_{target}", OBJECTS_MM[target]
+    events.publish(pointing_events.START, number, name, position, point_start)
+    events.publish(pointing_events.COMPLETE, number, name, position, completion)
+    events.publish(pointing_events.RETRACT, number, name, position, completion + hold)
     times, head, eyes = _frames(response, config, rng, -config.point_s - 1.0, hold)
-    sim_s = (
-        config.engage_s + config.look_down_s + config.look_back_s + config.point_s + hold + config.retract_s
-    )
+    times = times + completion - events.completion_s(number)  # the same instants, on the received clock
+    sim_s = completion + hold + config.retract_s - start_s
     return Episode(
         caregiver.subject.name, target, response.looked_at, times, head, eyes, response.settle_s, sim_s
     )
@@ -210,9 +229,16 @@ def training_inputs(episodes: list[Episode], config: AttentionConfig) -> np.ndar
 
 
 def collect(subject: str, count: int, config: AttentionConfig, seed: int) -> list[Episode]:
+    """``count`` learning episodes with one caregiver, one after another; the pointing events go over an
+    in-process LCM bus."""
     caregiver = Caregiver(SUBJECTS[subject], seed)
     rng = np.random.default_rng(seed + 10_000)
-    return [learning_episode(caregiver, config, rng) for _ in range(count)]
+    events = PointingEvents()
+    episodes, clock = [], 0.0
+    for number in range(count):
+        episodes.append(learning_episode(caregiver, config, rng, events, number, clock))
+        clock += episodes[-1].sim_s
+    return episodes
 
 
 def tests(subject: str, count: int, config: AttentionConfig, seed: int) -> tuple[list[str], np.ndarray]:
@@ -232,31 +258,43 @@ def recognition_rate(
     return float(np.mean([a == t for a, t in zip(learner.answer(inputs), truth, strict=True)]))
 
 
+def subject_rates(config: AttentionConfig, seed: int, i: int, names: list[str]) -> tuple[float, float]:
+    """One run of subject ``names[i]``: the same-subject rate (80 train / 20 test) and the across-subject rate
+    (100 of this subject, tested on 100 of the next)."""
+    name, other = names[i], names[(i + 1) % len(names)]
+    same = recognition_rate(
+        collect(name, 80, config, seed * 100 + i), tests(name, 20, config, seed * 100 + i), config
+    )
+    train = collect(name, 100, config, seed * 100 + 50 + i)
+    return same, recognition_rate(train, tests(other, 100, config, seed * 100 + i), config)
+
+
+def mixed_rate(config: AttentionConfig, seed: int, names: list[str]) -> float:
+    """One run of the mixed protocol: 100 training samples, an equal share from each subject, tested on
+    another mixed 100."""
+    per = 100 // len(names)
+    train = [e for i, n in enumerate(names) for e in collect(n, per, config, seed * 100 + 70 + i)]
+    parts = [tests(n, per, config, seed * 100 + 80 + i) for i, n in enumerate(names)]
+    return recognition_rate(
+        train, ([o for p in parts for o in p[0]], np.vstack([p[1] for p in parts])), config
+    )
+
+
 def protocols(config: AttentionConfig, seeds: list[int], subjects: list[str] | None = None) -> dict:
-    """§6.3.2 over seeds: same subject (80 train / 20 test), across subjects (100 of one, 100 of another),
-    mixed (100 train, 20 from each of five; tested on another mixed 100). Means with 95 % intervals."""
+    """§6.3.2 over seeds: same subject, across subjects, mixed. Means with 95 % intervals."""
     names = subjects or list(SUBJECTS)
     rates: dict[str, list[float]] = {"same_subject": [], "cross_subject": [], "mixed": []}
     for seed in seeds:
-        for i, name in enumerate(names):
-            episodes = collect(name, 80, config, seed * 100 + i)
-            rates["same_subject"].append(
-                recognition_rate(episodes, tests(name, 20, config, seed * 100 + i), config)
-            )
-            other = names[(i + 1) % len(names)]
-            train = collect(name, 100, config, seed * 100 + 50 + i)
-            rates["cross_subject"].append(
-                recognition_rate(train, tests(other, 100, config, seed * 100 + i), config)
-            )
-        per = 100 // len(names)
-        train = [e for i, n in enumerate(names) for e in collect(n, per, config, seed * 100 + 70 + i)]
-        parts = [tests(n, per, config, seed * 100 + 80 + i) for i, n in enumerate(names)]
-        mixed_test = ([o for p in parts for o in p[0]], np.vstack([p[1] for p in parts]))
-        rates["mixed"].append(recognition_rate(train, mixed_test, config))
-    return {k: _interval(v) for k, v in rates.items()}
+        for i in range(len(names)):
+            same, cross = subject_rates(config, seed, i, names)
+            rates["same_subject"].append(same)
+            rates["cross_subject"].append(cross)
+        rates["mixed"].append(mixed_rate(config, seed, names))
+    return {k: interval(v) for k, v in rates.items()}
 
 
-def _interval(values: list[float]) -> dict:
+def interval(values: list[float]) -> dict:
+    """Mean and the half-width of its 95 % interval (normal approximation) over runs."""
     v = np.asarray(values)
     half = 1.96 * v.std(ddof=1) / math.sqrt(len(v)) if len(v) > 1 else float("nan")
     return {"mean": float(v.mean()), "ci95": float(half), "runs": len(v)}
@@ -281,7 +319,8 @@ def social_delays(config: AttentionConfig, seed: int, per_subject: int = 100) ->
 #: The variants run by ``experiment``: §6.3's protocol, then the two extensions beyond the thesis.
 VARIANTS = {
     "thesis": {"window": "fixed", "cue": "head"},
-    "single_frame": {"window": "fixed", "cue": "head", "pose_frames": 1},
+    "noisy_pose": {"window": "fixed", "cue": "head", "pose_noise_deg": 1.5},  # a 5x worse estimator
+    "noisy_pose_averaged": {"window": "fixed", "cue": "head", "pose_noise_deg": 1.5, "pose_frames": 5},
     "learned_window": {"window": "learned", "cue": "head"},
     "eye_cue": {"window": "fixed", "cue": "head+eyes"},
     "learned_window_eye_cue": {"window": "learned", "cue": "head+eyes"},
@@ -289,39 +328,53 @@ VARIANTS = {
 
 
 def experiment(
-    seeds: list[int], variants: list[str] | None = None, config: AttentionConfig | None = None
+    seeds: list[int],
+    variants: list[str] | None = None,
+    config: AttentionConfig | None = None,
+    image_poses: int = 30,
 ) -> dict:
-    """Social delays and the three recognition protocols for each variant; metrics plus the delays."""
+    """Social delays and the three recognition protocols for each variant; metrics plus the delays. With
+    ``image_poses`` > 0, the image-based head-pose estimator's error on that many rendered 320x240 frames of
+    random caregiver poses too (``head_pose_image_error_deg``, the mean angular error)."""
     base = config or AttentionConfig()
     delays = social_delays(base, seeds[0])
     results = {
         name: protocols(dataclasses.replace(base, **VARIANTS[name]), seeds)
         for name in (variants or list(VARIANTS))
     }
-    thesis = results["thesis"]
+    metrics = experiment_metrics(results, delays, base, len(seeds))
+    if image_poses > 0:
+        from nico import head_pose  # renders: only when asked
+
+        image = head_pose.measure_error(image_poses, seed=seeds[0], width=320, height=240)
+        metrics["head_pose_image_error_deg"] = image["mean_deg"]
+        metrics["head_pose_image"] = image
+    return {"metrics": metrics, "delays": delays["measured"]}
+
+
+def experiment_metrics(variants: dict, delays: dict, config: AttentionConfig, seeds: int) -> dict:
+    """The named metrics of a run: the first variant's rates (the thesis's protocol when run), the social
+    delays (``social_delays``' result), every variant's rates."""
+    first = variants["thesis"] if "thesis" in variants else next(iter(variants.values()))
     metrics = {
-        "same_subject_rate": thesis["same_subject"]["mean"],
-        "cross_subject_rate": thesis["cross_subject"]["mean"],
-        "mixed_rate": thesis["mixed"]["mean"],
+        "same_subject_rate": first["same_subject"]["mean"],
+        "cross_subject_rate": first["cross_subject"]["mean"],
+        "mixed_rate": first["mixed"]["mean"],
         "social_delay_mean_s": delays["mean_s"],
         "social_delay_sd_s": delays["sd_s"],
         "sim_minutes_per_100_samples": delays["sim_minutes_per_100"],
-        "pose_noise_deg": base.pose_noise_deg,
-        "seeds": len(seeds),
-        "variants": results,
+        "pose_noise_deg": config.pose_noise_deg,
+        "seeds": seeds,
+        "variants": variants,
     }
-    if "eye_cue" in results:
-        metrics["eye_cue_cross_subject_rate"] = results["eye_cue"]["cross_subject"]["mean"]
-    return {"metrics": metrics, "delays": delays["measured"]}
+    if "eye_cue" in variants:
+        metrics["eye_cue_cross_subject_rate"] = variants["eye_cue"]["cross_subject"]["mean"]
+    return metrics
 
 
 def delay_figure(measured: np.ndarray, path):
     """Histogram of the measured social delays beside the thesis's Gaussian (Fig. 6.7)."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = pyplot()
     values = measured[np.isfinite(measured)]
     fig, ax = plt.subplots(figsize=(5, 3.5))
     ax.hist(
@@ -336,7 +389,4 @@ def delay_figure(measured: np.ndarray, path):
     )
     ax.set(xlabel="social delay [s]", ylabel="density", title="Social delay (Fig. 6.7)")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path)

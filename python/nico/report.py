@@ -71,7 +71,7 @@ STAGE_ROWS = {
     ),
     "joint_attention": (
         "Joint attention: pointing, a simulated caregiver's response, head pose -> object (Ch. 6; "
-        "head pose from the noisy-truth estimator)",
+        "head pose from the noisy-truth estimator with the image-based estimator's error)",
         [
             ("same_subject_rate", "same subject (80 train / 20 test)", "0.95"),
             ("cross_subject_rate", "across subjects", "0.62"),
@@ -80,6 +80,7 @@ STAGE_ROWS = {
             ("social_delay_mean_s", "social delay, mean [s]", "2.08"),
             ("social_delay_sd_s", "social delay, sd [s]", "0.67"),
             ("sim_minutes_per_100_samples", "simulated minutes per 100 samples", "< 30"),
+            ("head_pose_image_error_deg", "head pose from rendered images, mean error [deg]", "-"),
         ],
     ),
 }

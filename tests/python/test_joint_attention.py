@@ -1,10 +1,14 @@
 """Joint attention (issue 7, first part): the caregiver model, the social delay as §6.3.1 measures it, the
-noisy-truth head-pose estimator and the RBFN learner under the §6.3.2 protocols."""
+noisy-truth head-pose estimator, the pointing events on LCM and the RBFN learner under the §6.3.2
+protocols."""
 
 import numpy as np
 import pytest
 from nico import caregiver as cg
 from nico import joint_attention as ja
+from nico import pointing_events
+from nico.caregiver import OBJECTS_MM, SUBJECTS, Caregiver
+from nico.pointing_events import PointingEvents
 
 
 def test_five_distinct_subjects_and_a_response_that_looks_at_the_object():
@@ -73,3 +77,25 @@ def test_issue_7_rates_over_seeds():
     result = ja.experiment([0, 1, 2, 3, 4])["metrics"]
     assert result["mixed_rate"] >= 0.85  # the thesis's 85 %
     assert result["eye_cue_cross_subject_rate"] > result["cross_subject_rate"] + 0.1
+
+
+def test_pointing_events_go_out_on_lcm_and_time_the_sample():
+    events = PointingEvents()
+    config = ja.AttentionConfig()
+    rng = np.random.default_rng(2)
+    episode = ja.learning_episode(Caregiver(SUBJECTS["dan"], 1), config, rng, events, number=7, start_s=100.0)
+    assert [(m.episode, m.event) for m in events.received] == [
+        (7, pointing_events.START),
+        (7, pointing_events.COMPLETE),
+        (7, pointing_events.RETRACT),
+    ]
+    start, complete, retract = events.received
+    assert complete.object_name == f"obj_{episode.pointed_at}"
+    assert np.array(complete.target) * 1000.0 == pytest.approx(OBJECTS_MM[episode.pointed_at])
+    assert complete.utime / 1e6 == pytest.approx(
+        100.0 + config.engage_s + config.look_down_s + config.look_back_s + config.point_s
+    )
+    assert start.utime < complete.utime < retract.utime
+    assert np.min(np.abs(episode.times_s)) < 1e-9  # a frame at the received completion: the sample's clock
+    with pytest.raises(LookupError, match="episode 8"):
+        events.completion_s(8)
