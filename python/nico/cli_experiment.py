@@ -1,0 +1,108 @@
+"""`nico experiment`: regenerate the thesis's figure and table experiments and write REPRODUCTION.md."""
+
+from __future__ import annotations
+
+import datetime
+import os
+import time
+from pathlib import Path
+
+import typer
+
+from nico.cli import app, emit_json
+from nico.cli_reaching import _results_folder
+from nico.experiments import EXPERIMENTS
+
+NAMES = ", ".join(EXPERIMENTS)
+
+
+def _describe(workers: int | None, dask_scheduler: str | None) -> str:
+    if dask_scheduler:
+        return f"Dask cluster at {dask_scheduler}"
+    if workers == 1:
+        return "in-process, serial"
+    return f"process pool of {workers or os.cpu_count()} workers"
+
+
+@app.command()
+def experiment(
+    name: str = typer.Argument("all", help=f"Experiment to run: all, or one of {NAMES}."),
+    out: str = typer.Option(None, help="Run folder (default: results/experiment-<UTC timestamp>/)."),
+    workers: int = typer.Option(
+        None, help="Worker processes of the local pool (default: one per core; 1: serial)."
+    ),
+    dask_scheduler: str = typer.Option(
+        None, help="Run the tasks on this Dask scheduler instead (tcp://host:8786; needs the dask extra)."
+    ),
+    quick: bool = typer.Option(False, help="A fast smoke run: small sets, few seeds and targets."),
+    seed: int = typer.Option(0, help="Seed of babbling, training sets, targets and caregivers."),
+    reproduction_file: str = typer.Option(
+        None, "--reproduction", help="Where to write REPRODUCTION.md and .json (default: in the run folder)."
+    ),
+    as_json: bool = typer.Option(False, "--json", help="Print the metrics as one JSON object (last line)."),
+) -> None:
+    """Regenerate the thesis's figure and table experiments on the simulated Nico (encoder and camera
+    calibration, perception error by resolution, the RBFN sweeps of Figs. 4.3–4.7, ITGA of Figs. 4.8–4.10,
+    reaching, neck and pointing of §4.3–5.2, joint attention of Ch. 6) and write REPRODUCTION.md: per figure
+    and table our number beside the thesis's, the deviation and its explanation, the figures. Independent
+    runs (sweep points, babbling, seeds) go through one executor: a local process pool or a Dask cluster."""
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from nico import sweeps
+    from nico.experiments import Context, reproduction, run_experiments
+
+    names = list(EXPERIMENTS) if name == "all" else [name]
+    if names[0] not in EXPERIMENTS:
+        raise typer.BadParameter(f"unknown experiment '{name}'; all, or one of {NAMES}")
+    console = Console(stderr=True)
+    folder = _results_folder(out, "experiment")
+    start = time.perf_counter()
+    load = os.getloadavg()[0]
+    try:
+        executor = sweeps.make_executor(workers, dask_scheduler)
+    except sweeps.SweepError as error:
+        raise typer.BadParameter(str(error), param_hint="--dask-scheduler") from None
+    except ValueError as error:
+        raise typer.BadParameter(str(error), param_hint="--workers") from None
+    columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn())
+    with executor, Progress(*columns, console=console, transient=not console.is_terminal) as progress:
+        bar = progress.add_task("starting", total=None)
+        ctx = Context(
+            out=folder,
+            executor=executor,
+            quick=quick,
+            seed=seed,
+            status=lambda text: progress.reset(bar, description=text, total=None),
+            progress=lambda done, total: progress.update(bar, completed=done, total=total),
+        )
+        results = run_experiments(names, ctx)
+    flags = [f"--out {out}"] if out else []
+    flags += [f"--workers {workers}"] if workers else []
+    flags += [f"--dask-scheduler {dask_scheduler}"] if dask_scheduler else []
+    flags += ["--quick"] if quick else []
+    summary = {
+        "command": " ".join(["nico experiment", name, *flags]),
+        "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+        "wall_s": time.perf_counter() - start,
+        "machine": f"{os.cpu_count()} cores, load average {load:.1f} at the start",
+        "executor": _describe(workers, dask_scheduler),
+        "mode": "Quick run (--quick): small sets, few seeds and targets; not the thesis's sizes."
+        if quick
+        else "Full run.",
+        "out": str(folder),
+        "seed": seed,
+    }
+    target = Path(reproduction_file) if reproduction_file else folder / "REPRODUCTION.md"
+    paths = reproduction.write(results, summary, folder, target)
+    for experiment_name, e in results.items():
+        met = [r["ok"] for r in e["rows"] if r["ok"] is not None]
+        verdict = (
+            f"FAILED: {e['error']}" if "error" in e else f"{sum(met)}/{len(met)} meet the thesis's claim"
+        )
+        console.print(f"{experiment_name:16s} {e['wall_s']:6.1f} s  {verdict}")
+    console.print(f"wrote {paths['markdown']} ({summary['wall_s']:.0f} s)")
+    if as_json:
+        emit_json({**summary, "reproduction": str(paths["markdown"]), "experiments": results})
+    if any("error" in e for e in results.values()):
+        raise typer.Exit(1)

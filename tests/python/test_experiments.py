@@ -1,0 +1,101 @@
+"""`nico experiment`: the experiments, REPRODUCTION.md beside the thesis's numbers, the CLI."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from nico import experiments
+from nico.experiments import Context, Row, reproduction, run_experiments
+from nico.sweeps import SerialExecutor
+
+NICO = str(Path(sys.executable).parent / "nico")
+
+
+def nico_experiment(*args, timeout=600):
+    return subprocess.run([NICO, "experiment", *args], capture_output=True, text=True, timeout=timeout)
+
+
+def test_thesis_numbers_are_looked_up_by_their_key():
+    assert experiments.thesis("fig6_7_social_delay.mean_s") == 2.08
+    assert experiments.thesis("sec6_3_2_recognition.mixed") == 0.85
+    with pytest.raises(KeyError):
+        experiments.thesis("fig4_10_small_steps.no_such_number")
+
+
+def test_a_row_deviates_only_from_a_number():
+    assert Row("Fig. 6.7", "delay", 2.1, 2.08, True).deviation == pytest.approx(0.02)
+    assert Row("§5.2", "pointing", 0.9, "on the line", True).deviation is None
+
+
+def test_one_experiment_from_the_command_line(tmp_path):
+    out = nico_experiment("perception", "--quick", "--workers", "1", "--out", str(tmp_path), "--json")
+    assert out.returncode == 0, out.stderr
+    result = json.loads(out.stdout.strip().splitlines()[-1])
+    assert list(result["experiments"]) == ["perception"]
+    rows = result["experiments"]["perception"]["rows"]
+    assert [r["quantity"] for r in rows][0] == "stereo perception error at 80x60, mean [mm]"
+    assert rows[0]["ok"] is True  # the error grows as the resolution falls
+    metrics = json.loads((tmp_path / "perception" / "metrics.json").read_text())
+    assert metrics["resolutions"]["80x60"]["mean_mm"] == rows[0]["ours"]
+    markdown = Path(result["reproduction"]).read_text()
+    assert "stereo perception error at 640x480" in markdown
+    assert (tmp_path / "perception" / "perception_error.png").is_file()
+
+
+def test_unknown_experiments_and_unreachable_schedulers_fail_clearly(tmp_path):
+    out = nico_experiment("no-such-figure", "--out", str(tmp_path))
+    assert out.returncode != 0 and "unknown experiment 'no-such-figure'" in out.stderr
+    out = nico_experiment("perception", "--dask-scheduler", "tcp://127.0.0.1:9", "--out", str(tmp_path))
+    assert out.returncode != 0 and "no Dask scheduler reachable" in out.stderr
+
+
+def test_a_failed_experiment_is_reported_and_the_others_kept(tmp_path, monkeypatch):
+    from nico.experiments import perception
+
+    def broken(ctx):
+        raise RuntimeError("the simulator is on fire\nsecond line")
+
+    monkeypatch.setattr(perception, "run", broken)
+    with SerialExecutor() as executor:
+        results = run_experiments(["perception", "encoders"], Context(tmp_path, executor, quick=True))
+    assert results["perception"]["error"] == "RuntimeError: the simulator is on fire"
+    assert results["encoders"]["rows"] and "error" not in results["encoders"]
+    summary = {"command": "nico experiment", "date": "today", "wall_s": 1.0, "machine": "m", "executor": "e"}
+    summary |= {"mode": "Quick run.", "out": str(tmp_path)}
+    paths = reproduction.write(results, summary, tmp_path, tmp_path / "elsewhere" / "REPRODUCTION.md")
+    markdown = paths["markdown"].read_text()
+    assert "| – | **failed** |" in markdown and "the simulator is on fire" in markdown
+    written = json.loads(paths["json"].read_text())
+    assert written["summary"]["compared"] == sum(r["ok"] is not None for r in results["encoders"]["rows"])
+
+
+def test_figure_links_are_relative_to_the_reproduction_file(tmp_path):
+    results = {
+        "perception": {
+            "title": "t",
+            "wall_s": 1.0,
+            "metrics": {},
+            "rows": [],
+            "figures": ["perception/a.png"],
+        }
+    }
+    summary = {"command": "c", "date": "d", "wall_s": 1.0, "machine": "m", "executor": "e", "mode": "M"}
+    summary["out"] = str(tmp_path / "run")
+    paths = reproduction.write(results, summary, tmp_path / "run", tmp_path / "REPRODUCTION.md")
+    assert "[a.png](run/perception/a.png)" in paths["markdown"].read_text()
+
+
+def test_every_experiment_runs_quick(tmp_path):
+    """The whole `nico experiment all --quick` (about 40 s on two busy cores)."""
+    out = nico_experiment("all", "--quick", "--workers", "2", "--out", str(tmp_path), "--json", timeout=900)
+    result = json.loads(out.stdout.strip().splitlines()[-1])
+    assert out.returncode == 0, out.stderr
+    assert sorted(result["experiments"]) == sorted(experiments.EXPERIMENTS)
+    markdown = (tmp_path / "REPRODUCTION.md").read_text()
+    for name, e in result["experiments"].items():
+        assert e["rows"], name
+        assert f"## `{name}`" in markdown
+        for figure in e["figures"]:
+            assert (tmp_path / figure).is_file()
