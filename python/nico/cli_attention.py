@@ -21,6 +21,11 @@ def attention(
         30, help="Rendered caregiver poses on which to measure the image-based estimator (0: skip)."
     ),
     sample_delay: float = typer.Option(2.0, help="Head pose taken this long after pointing completes [s]."),
+    pointing_model: str = typer.Option(
+        None,
+        help="A forward model (.rbfn, e.g. nico develop's train/forward_model.rbfn) the robot also points "
+        "with in a variant robot_pointing, the caregiver following its arm.",
+    ),
     out: str = typer.Option(None, help="Output folder (default: results/attention-<UTC timestamp>/)."),
     as_json: bool = typer.Option(False, "--json", help="Print the metrics as one JSON object (last line)."),
 ) -> None:
@@ -40,8 +45,18 @@ def attention(
     config = ja.AttentionConfig(sample_delay_s=sample_delay, pose_frames=pose_frames)
     if pose_noise is not None:
         config.pose_noise_deg = pose_noise
+    if pointing_model:
+        from nico.attention_pointing import pointer
+        from nico.learning import ModelFileError
+
+        try:
+            pointer(pointing_model)
+        except (ModelFileError, OSError) as error:
+            raise typer.BadParameter(f"--pointing-model: {error}") from None
     with console.status("pointing, watching, learning"):
-        result = ja.experiment(list(range(seeds)), config=config, image_poses=image_poses)
+        result = ja.experiment(
+            list(range(seeds)), config=config, image_poses=image_poses, pointing_model=pointing_model
+        )
     m = result["metrics"]
     table = Table("variant", "same subject", "across subjects", "mixed")
     table.add_row("thesis [§6.3.2]", "0.95", "0.62", "0.85")

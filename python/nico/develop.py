@@ -272,7 +272,8 @@ class Development:
         seeds = [self.config.seed + k for k in range(self.attention_seeds)]
         variants = ["thesis", "eye_cue"] if self.requested.quick else None
         image_poses = 10 if self.requested.quick else 50
-        result = joint_attention.experiment(seeds, variants, image_poses=image_poses)
+        model = str(self.folder / "train" / "forward_model.rbfn")
+        result = joint_attention.experiment(seeds, variants, image_poses=image_poses, pointing_model=model)
         joint_attention.delay_figure(result["delays"], self.stage_dir("joint_attention") / "social_delay.png")
         m = result["metrics"]
         return {**m, "sim_s": 60.0 * m["sim_minutes_per_100_samples"], "samples": 100}

@@ -19,6 +19,7 @@ import math
 import numpy as np
 
 from nico import learning, pointing_events
+from nico.attention_pointing import pointer
 from nico.caregiver import OBJECTS_MM, SUBJECTS, Caregiver, Response, unit
 from nico.figures import pyplot, save_figure
 from nico.pointing_events import PointingEvents
@@ -52,6 +53,9 @@ class AttentionConfig:
     window: str = "fixed"  #: "fixed": sample_delay_s; "learned": the median measured delay of the subject
     cue: str = "head"  #: "head", or "head+eyes" (the caregiver's eye direction as a second cue)
     eye_noise_deg: float = 3.0  #: error of the eye-direction estimate, one sigma per axis
+    #: A saved forward model (.rbfn) the robot points with (nico.attention_pointing); the caregiver follows
+    #: the arm to the object it passes closest to. None: every point indicates its object exactly.
+    pointing_model: str | None = None
 
 
 def pose_angles(direction: np.ndarray) -> np.ndarray:
@@ -145,7 +149,8 @@ def learning_episode(
     go out on ``events``; the frames (from the start of the point until the caregiver's head is back) are
     timed from the completion the joint-attention side receives."""
     target = str(rng.choice(OBJECT_NAMES))
-    response = caregiver.respond(target, config.point_s)
+    indicated = pointer(config.pointing_model).point(target)[0] if config.pointing_model else target
+    response = caregiver.respond(indicated, config.point_s)
     hold = max(config.sample_delay_s, response.settle_s + response.dwell_s + response.turn_s) + 0.5
     point_start = start_s + config.engage_s + config.look_down_s + config.look_back_s
     completion = point_start + config.point_s
@@ -332,17 +337,28 @@ def experiment(
     variants: list[str] | None = None,
     config: AttentionConfig | None = None,
     image_poses: int = 30,
+    pointing_model: str | None = None,
 ) -> dict:
     """Social delays and the three recognition protocols for each variant; metrics plus the delays. With
     ``image_poses`` > 0, the image-based head-pose estimator's error on that many rendered 320x240 frames of
-    random caregiver poses too (``head_pose_image_error_deg``, the mean angular error)."""
+    random caregiver poses too (``head_pose_image_error_deg``, the mean angular error). With a saved forward
+    model ``pointing_model``, the variant ``robot_pointing`` too: the thesis's protocol with the robot
+    pointing by that model and the caregiver following its arm (``pointing_*`` metrics: how it points)."""
     base = config or AttentionConfig()
     delays = social_delays(base, seeds[0])
     results = {
         name: protocols(dataclasses.replace(base, **VARIANTS[name]), seeds)
         for name in (variants or list(VARIANTS))
     }
+    if pointing_model:
+        robot = dataclasses.replace(base, **VARIANTS["thesis"], pointing_model=pointing_model)
+        results["robot_pointing"] = protocols(robot, seeds)
     metrics = experiment_metrics(results, delays, base, len(seeds))
+    if pointing_model:
+        points = {name: pointer(pointing_model).point(name) for name in OBJECT_NAMES}
+        metrics["pointing_angle_mean_deg"] = float(np.mean([angle for _, angle in points.values()]))
+        metrics["pointing_indicated_fraction"] = float(np.mean([o == n for n, (o, _) in points.items()]))
+        metrics["robot_pointing_mixed_rate"] = results["robot_pointing"]["mixed"]["mean"]
     if image_poses > 0:
         from nico import head_pose  # renders: only when asked
 

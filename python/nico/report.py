@@ -81,6 +81,8 @@ STAGE_ROWS = {
             ("social_delay_sd_s", "social delay, sd [s]", "0.67"),
             ("sim_minutes_per_100_samples", "simulated minutes per 100 samples", "< 30"),
             ("head_pose_image_error_deg", "head pose from rendered images, mean error [deg]", "-"),
+            ("pointing_indicated_fraction", "objects the robot's own point indicates (of 6)", "all"),
+            ("robot_pointing_mixed_rate", "mixed, the robot pointing with its model", "0.85"),
         ],
     ),
 }

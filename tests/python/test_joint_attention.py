@@ -2,6 +2,8 @@
 noisy-truth head-pose estimator, the pointing events on LCM and the RBFN learner under the §6.3.2
 protocols."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 from nico import caregiver as cg
@@ -99,3 +101,24 @@ def test_pointing_events_go_out_on_lcm_and_time_the_sample():
     assert np.min(np.abs(episode.times_s)) < 1e-9  # a frame at the received completion: the sample's clock
     with pytest.raises(LookupError, match="episode 8"):
         events.completion_s(8)
+
+
+def test_the_caregiver_follows_the_robots_arm_to_the_object_it_indicates(tmp_path):
+    from nico import reaching
+    from nico.attention_pointing import RobotPointer
+    from nico.babbling import BabbleConfig, Babbler
+
+    data = Babbler(BabbleConfig(samples=300, perception="analytic", seed=4)).run()
+    path = str(tmp_path / "model.rbfn")
+    reaching.train_forward_model(data.theta_deg, data.x_mm).net.save(path)
+    robot = RobotPointer(path)
+    points = {name: robot.point(name) for name in OBJECTS_MM}
+    assert all(o in OBJECTS_MM and np.isfinite(a) and a >= 0 for o, a in points.values())
+    assert sum(o == n for n, (o, _) in points.items()) >= 3  # most objects are indicated by their own point
+    # An episode's caregiver answers the indicated object, not the intended one.
+    config = ja.AttentionConfig(pointing_model=path)
+    care = Caregiver(dataclasses.replace(SUBJECTS["ada"], wrong_object_p=0.0), 3)
+    rng = np.random.default_rng(6)
+    for number in range(12):
+        episode = ja.learning_episode(care, config, rng, PointingEvents(), number)
+        assert episode.looked_at == points[episode.pointed_at][0]
