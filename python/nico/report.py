@@ -120,6 +120,16 @@ def _sections(results: dict, folder: Path) -> list[dict]:
     return sections
 
 
+def _times(section: dict) -> str:
+    """' Wall 1.2 s, simulated 40 s.' for a stage (what of it is known), or ''."""
+    times = []
+    if section["wall_s"] is not None:
+        times.append(f"wall {section['wall_s']:.1f} s")
+    if section["sim_s"] is not None:
+        times.append(f"simulated {section['sim_s']:.0f} s")
+    return " " + ", ".join(times).capitalize() + "." if times else ""
+
+
 def write(results: dict, summary: dict, folder: Path) -> dict[str, Path]:
     """report.md and report.html in ``folder``; returns their paths."""
     sections = _sections(results, folder)
@@ -132,15 +142,7 @@ def write(results: dict, summary: dict, folder: Path) -> dict[str, Path]:
         "",
     ]
     for s in sections:
-        md += [f"## {s['stage']}: {s['what']}", "", f"Status: {s['status']}."]
-        times = []
-        if s["wall_s"] is not None:
-            times.append(f"wall {s['wall_s']:.1f} s")
-        if s["sim_s"] is not None:
-            times.append(f"simulated {s['sim_s']:.0f} s")
-        if times:
-            md[-1] += " " + ", ".join(times).capitalize() + "."
-        md.append("")
+        md += [f"## {s['stage']}: {s['what']}", "", f"Status: {s['status']}.{_times(s)}", ""]
         if s["rows"]:
             md += ["| metric | ours | thesis |", "|---|---|---|"]
             md += [f"| {label} | {ours} | {thesis} |" for label, ours, thesis in s["rows"]]
@@ -164,7 +166,8 @@ def _html(sections: list[dict], summary: dict, folder: Path) -> str:
     ]
     for s in sections:
         body.append(
-            f"<h2 id='{s['stage']}'>{e(s['stage'])}: {e(s['what'])}</h2><p>Status: {e(s['status'])}.</p>"
+            f"<h2 id='{s['stage']}'>{e(s['stage'])}: {e(s['what'])}</h2>"
+            f"<p>Status: {e(s['status'])}.{e(_times(s))}</p>"
         )
         if s["rows"]:
             body.append("<table><tr><th>metric</th><th>ours</th><th>thesis</th></tr>")

@@ -85,11 +85,9 @@ def test_issue_6_numbers_on_rendered_babbling(tmp_path):
     result = reach_experiment.run(data, reach_experiment.ReachConfig(), neck_dataset=neck)
     m = result["metrics"]
     assert m["blind_mean_error_mm"] <= 5.0
-    assert m["fJ_step2_mean_error_mm"] <= 0.5
-    assert m["feedback_640_mean_error_mm"] <= 1.5
-    # Most points end within 3 deg; 10-30 % stall at a shoulder limit (exact f and J too): the issue's
-    # "all within 3 deg" is not met, so only the typical case is checked here.
-    assert m["tests"]["pointing"]["blind"]["fraction_within_3deg"] == 1.0
+    assert m["fJ_step2_mean_error_mm"] <= 0.3
+    assert m["feedback_640_mean_error_mm"] <= 1.0
+    assert m["tests"]["pointing"]["blind"]["fraction_within_3deg"] == 1.0  # all 20 within 3 deg
     assert m["reachability_accuracy"] >= 0.9
     assert m["neck_blind_mean_error_mm"] <= 20.0
     assert m["neck_feedback_curvature"] > 0.0
