@@ -97,7 +97,8 @@ def run(ctx: Context) -> Outcome:
             f"blind, {config.pointing_targets} targets 400–700 mm away, mean {pointing['mean_deg']:.1f}°, "
             f"max {pointing['max_deg']:.1f}°"
             + (
-                "; the misses stall at a shoulder limit before the arm is stretched"
+                "; the misses end 3–4° off: J~'s direction error at stretched-arm postures, at the edge "
+                "of the babbled ones"
                 if pointing["max_deg"] > 3
                 else ""
             ),
