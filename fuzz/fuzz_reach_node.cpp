@@ -62,23 +62,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   node.set_stereo_rig(rig);
   bus.subscribe(runtime::kJointCommandChannel,
                 [](const std::string&, const std::vector<uint8_t>& b) { check_command(b); });
-  const auto drain = [&] {
-    while (bus.handle(0)) {
-    }
-  };
-  for (auto& r : records) {
-    const std::size_t which = r.channel % (channels.size() + 1);
-    if (which == channels.size()) {
-      node.tick(runtime::now_utime());
-      drain();
-      continue;
-    }
-    fuzz::restamp(r);
-    const int64_t before = handled(node.counters()), invalid = node.counters().invalid;
-    bus.publish(channels[which], r.bytes.data(), r.bytes.size());
-    drain();
-    if (handled(node.counters()) != before + 1) fuzz::fail("a " + channels[which] + " message was not counted once");
-    if (node.counters().invalid != invalid && node.last_error().empty()) fuzz::fail("rejected without a reason");
-  }
+  fuzz::replay(node, bus, records, channels, handled);
   return 0;
 }

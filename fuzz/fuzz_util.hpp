@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "nico/runtime/clock.hpp"
+#include "nico/runtime/lcm_bus.hpp"
 
 namespace nico::fuzz {
 
@@ -49,6 +50,32 @@ inline void restamp(Record& r) {
   if (!(r.stamp & 1) || r.bytes.size() < 16) return;
   const int64_t utime = runtime::now_utime() + int64_t{r.stamp / 2} * 10000;
   for (int b = 0; b < 8; ++b) r.bytes[8 + b] = static_cast<uint8_t>(static_cast<uint64_t>(utime) >> (8 * (7 - b)));
+}
+
+/// Feeds a node (ReachNode or SimNode) the records: each goes out on channels[channel % (n + 1)], the extra
+/// index ticking the node instead. Every message must be counted exactly once (`handled` sums the node's
+/// counters) and every rejection must leave a reason.
+template <class Node, class Handled>
+void replay(Node& node, runtime::LcmBus& bus, std::vector<Record>& records, const std::vector<std::string>& channels,
+            Handled handled) {
+  const auto drain = [&] {
+    while (bus.handle(0)) {
+    }
+  };
+  for (auto& r : records) {
+    const std::size_t which = r.channel % (channels.size() + 1);
+    if (which == channels.size()) {
+      node.tick(runtime::now_utime());
+      drain();
+      continue;
+    }
+    restamp(r);
+    const int64_t before = handled(node.counters()), invalid = node.counters().invalid;
+    bus.publish(channels[which], r.bytes.data(), r.bytes.size());
+    drain();
+    if (handled(node.counters()) != before + 1) fail("a " + channels[which] + " message was not counted once");
+    if (node.counters().invalid != invalid && node.last_error().empty()) fail("rejected without a reason");
+  }
 }
 
 }  // namespace nico::fuzz
