@@ -206,12 +206,16 @@ class Development:
             "tests": tests,
         }
 
-    def _reach_on_robot(self, config: reach_experiment.ReachConfig) -> dict:
-        """§4.3 on the simulated robot: motors follow the ReachController, cameras see target and hand."""
+    def _reacher(self) -> RobotReacher:
+        """The calibrated simulated robot (readied now if this run resumed past babbling) with the model."""
         if self.robot is None or not self.robot.calibrated:
             self.robot = ready_robot(self._babble_config(), self.robot)
+        return RobotReacher(self.robot, self._forward_model().net)
+
+    def _reach_on_robot(self, config: reach_experiment.ReachConfig) -> dict:
+        """§4.3 on the simulated robot: motors follow the ReachController, cameras see target and hand."""
+        reacher = self._reacher()
         sim_before = self.robot.sim.time
-        reacher = RobotReacher(self.robot, self._forward_model().net)
         arm = ArmKinematics()
         rig = vision.peripheral_rig_from_model(320, 240)
         count = max(3, config.targets // 10)
@@ -260,9 +264,7 @@ class Development:
 
     def _point_on_robot(self, config: reach_experiment.ReachConfig) -> dict:
         """§5.2 on the simulated robot: the ReachController points lock-step, the motors follow."""
-        if self.robot is None or not self.robot.calibrated:
-            self.robot = ready_robot(self._babble_config(), self.robot)
-        reacher = RobotReacher(self.robot, self._forward_model().net)
+        reacher = self._reacher()
         count = max(3, config.pointing_targets // 4)
         rng = np.random.default_rng(config.seed + 5)
         return point_on_robot(reacher, count, rng, lambda k: self.say("point", f"on the robot: {k}/{count}"))
