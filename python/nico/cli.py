@@ -263,7 +263,7 @@ def calibrate_cameras(
         emit_json({**cc.plain_metrics(metrics), "output": str(folder)})
 
 
-from nico import cli_attention, cli_bench, cli_develop, cli_experiment, cli_reaching, cli_soak  # noqa: E402,F401  (they register commands)
+from nico import cli_attend, cli_attention, cli_bench, cli_develop, cli_experiment, cli_reaching, cli_soak  # noqa: E402,F401  (they register commands)
 
 
 def main() -> None:

@@ -177,6 +177,13 @@ def test_episode(
     episode = Episode(
         caregiver.subject.name, "", response.looked_at, times, head, eyes, response.settle_s, end
     )
+    i = still_moment(episode, config)
+    return response.looked_at, episode.sample(times[i], config.cue, config.pose_frames)
+
+
+def still_moment(episode: Episode, config: AttentionConfig) -> int:
+    """The frame at which the robot answers in evaluation: the head has moved, then held still (below
+    still_deg_s) for still_s; the last frame if it never does."""
     speed = episode.filtered_speed(4)
     moved = np.cumsum(speed > 3 * config.still_deg_s) > 0
     still = (speed < config.still_deg_s) & moved
@@ -185,8 +192,8 @@ def test_episode(
     for i, s in enumerate(still):
         run = run + 1 if s else 0
         if run >= need:
-            return response.looked_at, episode.sample(times[i], config.cue, config.pose_frames)
-    return response.looked_at, episode.sample(times[-1], config.cue, config.pose_frames)
+            return i
+    return len(still) - 1
 
 
 _KNOWN = np.array([OBJECTS_MM[o][[0, 2]] for o in OBJECT_NAMES])

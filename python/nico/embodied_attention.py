@@ -1,0 +1,400 @@
+"""Joint attention on the simulated robot itself (thesis §6.2, Figs. 6.3 and 6.4): every piece that the
+fast path of ``nico.joint_attention`` stands in for runs here. The motors move the head and the arm lock-step
+at 10 Hz, the objects are found in the peripheral images, and the caregiver's head is rendered in the foveal
+camera every frame and its pose estimated from the image (``nico.head_pose``).
+
+A learning episode as the thesis ran it: engage (look at the caregiver), look down at the table and locate
+the objects (colour blobs at 640x480, triangulated), pick a random one, look back, point at it blind (the
+forward model's plan, ``reaching.point_at``, executed by the motors with every joint arriving together),
+hold, retract; start, completion and retraction go out as pointing events. The caregiver follows the arm to
+the object its true line passes closest to, as a person watching it would, after her social delay.
+
+The caregiver's response depends on where the arm ends, so it is drawn when the point completes and the
+frames of the arm's movement are rendered then. The arm is outside the foveal camera's view and the camera
+turns only by the body's sway under the arm's movement (thousandths of a degree; a test checks it), so these
+frames give what a render at each tick would.
+
+Object positions seen with the head down are moved into the frame the forward model was babbled in through
+the robot's model of its own neck (the scene's kinematics at the neck encoders' angles), not the simulator's
+truth. The caregiver's eye direction has no image estimator yet: the eye cue stays the noisy-truth one.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from collections.abc import Callable
+
+import numpy as np
+
+from nico import control, pointing_events, reaching, vision
+from nico._core import sim
+from nico.caregiver import OBJECTS_MM, SUBJECTS, Caregiver
+from nico.figures import pyplot, save_figure
+from nico.head_pose import HeadPoseCamera, angle_deg
+from nico.joint_attention import (
+    OBJECT_NAMES,
+    AttentionConfig,
+    AttentionLearner,
+    Episode,
+    noisy,
+    still_moment,
+    training_inputs,
+)
+from nico.kinematics import (
+    ARM_JOINTS,
+    HAND_SITE,
+    PERIPHERAL_CAMERAS,
+    SHOULDER_SITE,
+    ArmKinematics,
+    eye_from_world,
+)
+from nico.learning import Rbfn
+from nico.paths import scene_path
+from nico.pointing_events import PointingEvents
+from nico.robot import Robot
+from nico.robot_reach import REST_POSTURE_RAD
+
+SCENE = "joint_attention"
+#: The joints that aim the cameras.
+HEAD_JOINTS = (
+    "neck_pitch",
+    "neck_roll",
+    "neck_pan",
+    "head_pitch",
+    "eye_tilt",
+    "left_eye_pan",
+    "right_eye_pan",
+)
+
+
+@dataclasses.dataclass
+class EmbodiedConfig:
+    face_width: int = 320  #: foveal camera width for the head pose [px] (4:3)
+    table_width: int = 640  #: peripheral pair width for locating the objects [px] (4:3)
+    point_s: float = 1.5  #: duration of the pointing movement the robot plans (every joint arrives together)
+    settle_ticks: int = 20  #: at most this many ticks waiting for the arm to come to rest after a move
+    settle_deg: float = 0.2  #: at rest: no arm joint moves more than this in one tick
+    #: Re-commands after the movement against the servos' shortfall under gravity, read off the encoders...
+    correction_rounds: int = 2
+    correction_deg: float = 0.3  #: ...while some joint is further than this from the plan
+
+
+@dataclasses.dataclass
+class PointRecord:
+    """One point of the robot's: what it meant, what the caregiver saw, how it went."""
+
+    meant: str  #: the object it pointed at
+    indicated: str  #: the object the true arm line passes closest to
+    angle_deg: float  #: between the true arm line and the shoulder -> meant-object line
+    duration_s: float  #: start to completion
+
+
+class EmbodiedRobot:
+    """The calibrated simulated robot in the joint-attention scene, pointing with a learned forward model and
+    watching its caregiver through the foveal camera."""
+
+    def __init__(
+        self,
+        net: Rbfn,
+        attention: AttentionConfig | None = None,
+        config: EmbodiedConfig | None = None,
+        seed: int = 0,
+    ):
+        self.net = net
+        self.attention = attention or AttentionConfig()
+        self.config = config or EmbodiedConfig()
+        self.robot = Robot.simulated(SCENE, seed)
+        self.robot.calibrate()
+        self.rng = np.random.default_rng(seed + 40_000)  # the eye-cue estimator's noise
+        self.arm = ArmKinematics(SCENE, keyframe="babble")  # its eye frame is the forward model's frame
+        self.body = sim.World(str(scene_path(SCENE)))  # the robot's model of its own body
+        w = self.config.face_width
+        self.camera = HeadPoseCamera(w, w * 3 // 4, SCENE, self.robot.sim)
+        t = self.config.table_width
+        colours = vision.object_colours_from_model([scene_path(SCENE)])
+        self.table = vision.StereoPipeline(vision.peripheral_rig_from_model(t, t * 3 // 4), colours)
+        self.events = PointingEvents()
+        self.episodes = 0
+        self.seen: dict[str, np.ndarray] = {}  #: where it saw the objects last [mm, forward model's frame]
+        self.face_errors: list[float] = []  #: per rendered frame: estimated vs true head direction [deg]
+        self.face_missed = 0  #: frames whose facial features were not all found
+        self._last_pose = None
+        self._home_posture = _keyframe("home")
+        self._look_posture = _keyframe("look_table")
+        self._arm_index = [self.robot.driver.joint_index(n) for n in ARM_JOINTS]
+        self.robot.command_positions(
+            self._home_posture | dict(zip(ARM_JOINTS, REST_POSTURE_RAD, strict=True))
+        )
+        self.robot.tick(20)
+
+    @property
+    def time_s(self) -> float:
+        return self.robot.sim.time
+
+    def look(self, posture: dict[str, float], seconds: float) -> None:
+        self.robot.command_positions(posture)
+        self.robot.tick(max(1, round(seconds * self.attention.frame_rate)))
+
+    def locate_objects(self) -> dict[str, np.ndarray]:
+        """The objects the peripheral pair sees now, in the forward model's frame [mm]."""
+        t = self.config.table_width
+        left, right = (self.camera.renderer.render(c, t, t * 3 // 4) for c in PERIPHERAL_CAMERAS)
+        to_model = self.arm.eye_from_world @ np.linalg.inv(self._eye_from_world_measured())
+        seen = {}
+        for name in OBJECT_NAMES:
+            found = self.table.locate(left, right, f"obj_{name}")
+            if found.visible:
+                seen[name] = to_model[:3, :3] @ np.asarray(found.position_mm) + to_model[:3, 3]
+        return seen
+
+    def _eye_from_world_measured(self) -> np.ndarray:
+        q = self.body.joint_positions.copy()
+        measured = self.robot.joint_positions()
+        for name, value in zip(self.robot.joint_names, measured, strict=True):
+            q[self.body.joint_index(name)] = value
+        self.body.joint_positions = q
+        self.body.forward_kinematics()
+        return eye_from_world(self.body)
+
+    def _arm_deg(self) -> np.ndarray:
+        return np.degrees(self.robot.joint_positions()[self._arm_index])
+
+    def point(
+        self, name: str, target_mm: np.ndarray, on_tick: Callable[[], None] = lambda: None
+    ) -> PointRecord:
+        """Points at ``target_mm`` (the forward model's frame): the blind plan, then one movement in which
+        every arm joint arrives at once, then up to ``correction_rounds`` re-commands that take out what the
+        encoders say the servos fell short under gravity; complete when the arm has come to rest."""
+        c, start = self.config, self.time_s
+        plan = reaching.point_at(self.net, self.arm, target_mm).theta
+        speeds = np.radians(np.abs(plan - self._arm_deg())) / c.point_s
+        command = plan.copy()
+        self._move_arm(
+            command, np.maximum(speeds, 0.05), round(c.point_s * self.attention.frame_rate), on_tick
+        )
+        for _ in range(c.correction_rounds):
+            short = plan - self._arm_deg()
+            if np.abs(short).max() <= c.correction_deg:
+                break
+            command = command + short
+            self._move_arm(command, np.full(len(plan), 0.5), 1, on_tick)
+        indicated, angles = self.arm_line()
+        return PointRecord(name, indicated, angles[name], self.time_s - start)
+
+    def _move_arm(
+        self, command_deg: np.ndarray, speeds: np.ndarray, min_ticks: int, on_tick: Callable[[], None]
+    ) -> None:
+        """Commands the arm (each joint at its own speed [rad/s]) and ticks until it rests after
+        ``min_ticks``, at most settle_ticks more."""
+        for joint, goal, speed in zip(ARM_JOINTS, np.radians(command_deg), speeds, strict=True):
+            self.robot.command_positions({joint: goal}, max_velocity=float(speed))
+        previous = self._arm_deg()
+        for tick in range(min_ticks + self.config.settle_ticks):
+            self.robot.tick()
+            on_tick()
+            now = self._arm_deg()
+            resting = np.abs(now - previous).max() <= self.config.settle_deg
+            previous = now
+            if tick + 1 >= min_ticks and resting:
+                return
+
+    def arm_line(self) -> tuple[str, dict[str, float]]:
+        """What a person watching the arm sees: the object its true line (shoulder -> hand) passes closest to,
+        and the angle [deg] between that line and the line to each object."""
+        truth, frame = self.robot.sim.truth, self.camera.eye_from_world
+        shoulder, hand = (
+            frame[:3, :3] @ truth.site_position(s) + frame[:3, 3] for s in (SHOULDER_SITE, HAND_SITE)
+        )
+        angles = {o: float(control.pointing_angle(shoulder, hand, p)) for o, p in OBJECTS_MM.items()}
+        return min(angles, key=angles.get), angles
+
+    def retract(self) -> None:
+        self.look(dict(zip(ARM_JOINTS, REST_POSTURE_RAD, strict=True)), self.attention.retract_s)
+
+    def watch(self, direction: np.ndarray) -> np.ndarray:
+        """The caregiver's head turned to ``direction``, rendered and estimated: the estimate (the last one
+        while the features are not all found; the reference pose before any)."""
+        self.camera.set_head(direction)
+        pose = self.camera.estimate()
+        if pose.found:
+            self._last_pose = np.asarray(pose.direction)
+            self.face_errors.append(angle_deg(self._last_pose, self.camera.true_direction()))
+        else:
+            self.face_missed += 1
+        return self._last_pose if self._last_pose is not None else np.array([0.0, 0.0, -1.0])
+
+    def _eyes(self, gaze: np.ndarray) -> np.ndarray:
+        return noisy(gaze, self.attention.eye_noise_deg, self.rng)
+
+    def learning_episode(self, caregiver: Caregiver, rng: np.random.Generator) -> tuple[Episode, PointRecord]:
+        """Engage, look down and locate the objects, pick one, look back and point, hold until the caregiver
+        has looked back, retract. Frames from the start of the point, timed from the completion received."""
+        a, number, begin = self.attention, self.episodes, self.time_s
+        self.episodes += 1
+        self.look(self._home_posture, a.engage_s)
+        self.look(self._look_posture, a.look_down_s)
+        seen = self.seen = self.locate_objects()
+        self.look(self._home_posture, a.look_back_s)
+        if not seen:
+            raise RuntimeError("the robot sees none of the objects on the table")
+        target = str(rng.choice(sorted(seen)))
+        name = f"obj_{target}"
+        self.events.publish(pointing_events.START, number, name, seen[target], self.time_s)
+        move_times: list[float] = []
+        record = self.point(target, seen[target], lambda: move_times.append(self.time_s))
+        completion = self.time_s
+        self.events.publish(pointing_events.COMPLETE, number, name, seen[target], completion)
+        response = caregiver.respond(record.indicated, record.duration_s)
+        hold = max(a.sample_delay_s, response.settle_s + response.dwell_s + response.turn_s) + 0.5
+        times = [t - completion for t in move_times]
+        head = [self.watch(d) for d in response.head(np.array(times))]
+        for _ in range(round(hold * a.frame_rate)):
+            self.robot.tick()
+            times.append(self.time_s - completion)
+            head.append(self.watch(response.head(times[-1])[0]))
+        self.events.publish(pointing_events.RETRACT, number, name, seen[target], self.time_s)
+        self.retract()
+        self.camera.set_head(np.array([0.0, 0.0, -1.0]))
+        t = np.array(times) + completion - self.events.completion_s(number)
+        episode = Episode(
+            caregiver.subject.name,
+            target,
+            response.looked_at,
+            t,
+            np.array(head),
+            self._eyes(response.gaze(np.array(times))),
+            response.settle_s,
+            self.time_s - begin,
+        )
+        return episode, record
+
+    def test_episode(self, caregiver: Caregiver, rng: np.random.Generator) -> tuple[str, np.ndarray, float]:
+        """The caregiver looks at an object on her own while the robot watches; the robot's input at the
+        moment her head has held still (joint_attention.still_moment). Returns (the object she looked at,
+        the input, the simulated seconds it took)."""
+        a, begin = self.attention, self.time_s
+        response = caregiver.respond(str(rng.choice(OBJECT_NAMES)), a.point_s)
+        times = np.arange(0.0, response.settle_s + response.dwell_s, 1.0 / a.frame_rate)
+        head = []
+        for t in times:
+            self.robot.tick()
+            head.append(self.watch(response.head(t)[0]))
+        episode = Episode(
+            caregiver.subject.name,
+            "",
+            response.looked_at,
+            times,
+            np.array(head),
+            self._eyes(response.gaze(times)),
+            response.settle_s,
+            times[-1],
+        )
+        i = still_moment(episode, a)
+        return response.looked_at, episode.sample(times[i], a.cue, a.pose_frames), self.time_s - begin
+
+    def answer_by_pointing(self, answer: str) -> PointRecord:
+        """Evaluation's answer: point at the object named where it was last seen, then retract; the record
+        says what the arm indicated."""
+        record = self.point(answer, self.seen[answer])
+        self.robot.tick(5)
+        self.retract()
+        self.camera.set_head(np.array([0.0, 0.0, -1.0]))
+        return record
+
+
+def _keyframe(name: str) -> dict[str, float]:
+    """The head joints' positions in one of the scene's keyframes [rad]."""
+    world = sim.World(str(scene_path(SCENE)))
+    world.reset_to_keyframe(name)
+    return {n: float(world.joint_positions[world.joint_index(n)]) for n in HEAD_JOINTS}
+
+
+def model_frame_objects(arm: ArmKinematics) -> dict[str, np.ndarray]:
+    """The objects' true positions in the forward model's frame [mm] (for scoring what the robot saw)."""
+    home = ArmKinematics(SCENE, keyframe="home").eye_from_world
+    to_model = arm.eye_from_world @ np.linalg.inv(home)
+    return {n: to_model[:3, :3] @ p + to_model[:3, 3] for n, p in OBJECTS_MM.items()}
+
+
+def session(
+    net: Rbfn,
+    subjects: list[str],
+    train: int,
+    test: int,
+    seed: int = 0,
+    test_subjects: list[str] | None = None,
+    attention: AttentionConfig | None = None,
+    config: EmbodiedConfig | None = None,
+    progress: Callable[[str, int, int], None] = lambda what, done, total: None,
+) -> dict:
+    """``train`` learning episodes shared equally among the caregivers ``subjects`` (in turn), the learner,
+    then ``test`` evaluation trials with ``test_subjects`` (default the same): a caregiver looks at an object,
+    the robot answers by pointing. One subject: §6.3.2's same-subject protocol; another test subject: across
+    subjects; all five for both: mixed. Returns the metrics and the learning episodes."""
+    robot = EmbodiedRobot(net, attention, config, seed)
+    a = robot.attention
+    rng = np.random.default_rng(seed + 10_000)
+    teachers = [Caregiver(SUBJECTS[s], seed + i) for i, s in enumerate(subjects)]
+    episodes, points = [], []
+    for k in range(train):
+        episode, record = robot.learning_episode(teachers[k % len(teachers)], rng)
+        episodes.append(episode)
+        points.append(record)
+        progress("learning", k + 1, train)
+    learner = AttentionLearner(training_inputs(episodes, a), [e.pointed_at for e in episodes], a)
+    testers = [Caregiver(SUBJECTS[s], seed + 20_000 + i) for i, s in enumerate(test_subjects or subjects)]
+    trials = []
+    for k in range(test):
+        looked_at, inputs, _ = robot.test_episode(testers[k % len(testers)], rng)
+        answer = learner.answer(inputs)[0]
+        trials.append((looked_at, answer, robot.answer_by_pointing(answer).indicated))
+        progress("evaluation", k + 1, test)
+    truth = model_frame_objects(robot.arm)
+    delays = np.array([e.measured_delay_s(a.box_frames) for e in episodes])
+    frames = len(robot.face_errors) + robot.face_missed
+    metrics = {
+        "recognition_rate": float(np.mean([looked == answer for looked, answer, _ in trials])),
+        "pointed_rate": float(np.mean([looked == indicated for looked, _, indicated in trials])),
+        "samples": train,
+        "trials": test,
+        "subjects": list(subjects),
+        "test_subjects": list(test_subjects or subjects),
+        "delay_mean_s": float(np.nanmean(delays)),
+        "delay_sd_s": float(np.nanstd(delays)),
+        "true_delay_mean_s": float(np.mean([e.true_delay_s for e in episodes])),
+        "head_pose_error_deg": float(np.mean(robot.face_errors)) if robot.face_errors else math.nan,
+        "head_pose_error_p95_deg": float(np.percentile(robot.face_errors, 95))
+        if robot.face_errors
+        else math.nan,
+        "head_pose_found_fraction": len(robot.face_errors) / frames if frames else math.nan,
+        "frames": frames,
+        "pointing_angle_mean_deg": float(np.mean([p.angle_deg for p in points])),
+        "pointing_indicated_fraction": float(np.mean([p.indicated == p.meant for p in points])),
+        "point_duration_mean_s": float(np.mean([p.duration_s for p in points])),
+        "object_error_mm_mean": float(
+            np.mean([np.linalg.norm(robot.seen[n] - truth[n]) for n in robot.seen])
+        ),
+        "objects_seen": len(robot.seen),
+        "collection_sim_minutes": float(np.mean([e.sim_s for e in episodes]) * 100 / 60),
+        "cv_accuracy": learner.cv_accuracy,
+    }
+    return {"metrics": metrics, "episodes": episodes}
+
+
+def velocity_figure(episodes: list[Episode], box_frames: int, path, per_subject: int = 3):
+    """Head-velocity curves around pointing completion, the first few episodes of each subject (Fig. 6.6)."""
+    plt = pyplot()
+    subjects = sorted({e.subject for e in episodes})
+    fig, axes = plt.subplots(len(subjects), 1, figsize=(6, 2.2 * len(subjects)), squeeze=False)
+    for ax, subject in zip(axes[:, 0], subjects, strict=True):
+        for e in [e for e in episodes if e.subject == subject][:per_subject]:
+            ax.plot(e.times_s, e.filtered_speed(box_frames), lw=1)
+            ax.axvline(e.measured_delay_s(box_frames), color="0.6", lw=0.8, ls=":")
+        ax.axvline(0.0, color="k", lw=1)
+        ax.set(
+            ylabel="head speed [deg/s]", title=f"caregiver {subject}: rendered head pose, box {box_frames}"
+        )
+    axes[-1, 0].set_xlabel("time since pointing completion [s] (dotted: measured social delay)")
+    fig.tight_layout()
+    return save_figure(fig, path)

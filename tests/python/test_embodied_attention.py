@@ -1,0 +1,144 @@
+"""Joint attention on the simulated robot (nico.embodied_attention): motors, rendered objects and faces."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from nico import embodied_attention as ea
+from nico.caregiver import OBJECTS_MM, SUBJECTS
+
+
+@pytest.fixture(scope="module")
+def model(tmp_path_factory):
+    from nico import reaching
+    from nico.babbling import BabbleConfig, Babbler
+
+    data = Babbler(BabbleConfig(samples=300, perception="analytic", seed=4)).run()
+    path = tmp_path_factory.mktemp("attend") / "model.rbfn"
+    reaching.train_forward_model(data.theta_deg, data.x_mm).net.save(str(path))
+    return path
+
+
+@pytest.fixture(scope="module")
+def run(model):
+    from nico.learning import Rbfn
+
+    steps = []
+    result = ea.session(Rbfn.load(str(model)), ["dan"], 8, 3, seed=2, progress=lambda *s: steps.append(s))
+    return result, steps
+
+
+def test_the_robot_locates_every_object_with_its_own_eyes_and_neck_model(model):
+    from nico.learning import Rbfn
+
+    robot = ea.EmbodiedRobot(Rbfn.load(str(model)))
+    robot.look(ea._keyframe("look_table"), 1.5)
+    seen = robot.locate_objects()
+    truth = ea.model_frame_objects(robot.arm)
+    assert sorted(seen) == sorted(OBJECTS_MM)
+    errors = [np.linalg.norm(seen[n] - truth[n]) for n in seen]
+    # 35 mm cubes at 0.3-0.7 m, 640x480: the depth of a far cube is worth ~18 mm per pixel of disparity.
+    assert max(errors) < 40.0
+
+
+def test_frames_of_the_arms_movement_rendered_at_completion_see_what_a_live_render_sees(model):
+    """The point moves only the arm, outside the foveal view: the camera itself turns by the body's sway alone
+    (thousandths of a degree), and the estimate stays as good as the estimator is."""
+    from nico.head_pose import CAMERA, angle_deg
+    from nico.learning import Rbfn
+
+    robot = ea.EmbodiedRobot(Rbfn.load(str(model)))
+    robot.look(ea._keyframe("look_table"), 1.5)
+    seen = robot.locate_objects()
+    robot.look(ea._keyframe("home"), 1.0)
+    robot.camera.set_head(np.array([0.2, 0.1, -1.0]))
+    before = np.asarray(robot.robot.sim.world.camera_pose(CAMERA))[:3, :3]
+    for name in ("LL", "RR", "B"):
+        robot.point(name, seen[name])
+        after = np.asarray(robot.robot.sim.world.camera_pose(CAMERA))[:3, :3]
+        turn = np.degrees(np.arccos(np.clip((np.trace(before.T @ after) - 1) / 2, -1, 1)))
+        assert turn < 0.01, name
+        pose = robot.camera.estimate()
+        assert pose.found and angle_deg(np.asarray(pose.direction), robot.camera.true_direction()) < 1.0
+        robot.retract()
+
+
+def test_a_session_learns_from_rendered_frames_and_reports_what_it_measured(run):
+    result, steps = run
+    m = result["metrics"]
+    episodes = result["episodes"]
+    assert len(episodes) == m["samples"] == 8 and m["trials"] == 3
+    assert steps[-1] == ("evaluation", 3, 3) and ("learning", 8, 8) in steps
+    # Every frame of the caregiver's head was rendered and estimated: the image estimator's error.
+    assert m["frames"] > 8 * 40 and m["head_pose_found_fraction"] == 1.0
+    assert m["head_pose_error_deg"] < 1.0  # 0.40 deg mean at 320x240 over random poses (nico.head_pose)
+    assert m["objects_seen"] == 6 and m["object_error_mm_mean"] < 30.0
+    # The points were made by the motors from the model's plan; most indicate the object meant.
+    assert m["pointing_indicated_fraction"] >= 0.6 and 1.0 <= m["point_duration_mean_s"] <= 4.0
+    assert 0.0 <= m["recognition_rate"] <= 1.0 and 0.0 <= m["pointed_rate"] <= 1.0
+    for e in episodes:
+        assert e.subject == "dan" and e.pointed_at in OBJECTS_MM
+        dt = np.diff(e.times_s)
+        assert np.allclose(dt, 0.1, atol=1e-6)  # one frame per 10 Hz tick, on the received completion's clock
+        assert np.min(np.abs(e.times_s)) < 1e-6
+        assert np.all(np.isfinite(e.head)) and np.allclose(np.linalg.norm(e.head, axis=1), 1.0)
+    delays = [e.measured_delay_s(20) for e in episodes]
+    assert np.isfinite(delays).sum() >= 6 and abs(m["delay_mean_s"] - np.nanmean(delays)) < 1e-9
+
+
+def test_the_rendered_head_pose_follows_the_caregivers_response(run):
+    """The estimated head turns away from the robot and back: its angle from the reference pose peaks where
+    the true response does."""
+    episodes = run[0]["episodes"]
+    for e in episodes:
+        away = np.degrees(np.arccos(np.clip(-e.head[:, 2], -1, 1)))
+        assert away.max() > 10.0 and away[-1] < 2.0
+        peak = e.times_s[int(np.argmax(away))]
+        assert -1.5 < peak < e.times_s[-1]
+
+
+@pytest.mark.slow
+def test_issue_7_same_subject_protocol_on_the_robot(model):
+    """§6.3.2's same-subject protocol with every frame rendered: 100 samples, 20 trials, at least the thesis's
+    95 % (the noisy-truth path's 0.98 over seeds)."""
+    from nico.learning import Rbfn
+
+    m = ea.session(Rbfn.load(str(model)), ["dan"], 100, 20, seed=0)["metrics"]
+    assert m["recognition_rate"] >= 0.95
+    assert m["head_pose_error_deg"] <= 3.0
+    assert m["collection_sim_minutes"] < 30.0
+
+
+def test_nico_attend_runs_and_rejects_bad_options(model, tmp_path):
+    from nico.cli import app
+    from typer.testing import CliRunner
+
+    runner = CliRunner()
+    out = tmp_path / "attend"
+    args = ["attend", "--model", str(model), "--train", "5", "--test", "1", "--out", str(out), "--json"]
+    result = runner.invoke(app, args)
+    assert result.exit_code == 0, result.output
+    metrics = json.loads(result.stdout.strip().splitlines()[-1])
+    for key in ("recognition_rate", "pointed_rate", "samples", "delay_mean_s", "head_pose_error_deg"):
+        assert key in metrics
+    assert metrics["samples"] == 5 and metrics["protocol"] == "same"
+    assert (out / "metrics.json").is_file() and (out / "head_velocity.png").is_file()
+    config = json.loads((out / "config.json").read_text())
+    assert config["subjects"] == ["dan"] and config["attention"]["sample_delay_s"] == 2.0
+    bad = runner.invoke(app, ["attend", "--model", str(model), "--subject", "zed"])
+    assert bad.exit_code != 0 and "--subject must be one of" in bad.output
+    corrupt = tmp_path / "corrupt.rbfn"
+    corrupt.write_bytes(b"not a model")
+    bad = runner.invoke(app, ["attend", "--model", str(corrupt)])
+    assert bad.exit_code != 0 and "--model" in bad.output
+
+
+def test_the_protocols_pick_the_caregivers():
+    from nico.cli_attend import _subjects
+
+    names = list(SUBJECTS)
+    assert _subjects("same", "eve") == (["eve"], ["eve"])
+    assert _subjects("cross", names[-1]) == ([names[-1]], [names[0]])
+    assert _subjects("mixed", "dan") == (names, names)
