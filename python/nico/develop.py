@@ -17,7 +17,7 @@ import numpy as np
 
 from nico import calibration as calib
 from nico import camera_calibration as cc
-from nico import joint_attention, reach_experiment, reachability, reaching, vision
+from nico import embodied_attention, joint_attention, reach_experiment, reachability, reaching, vision
 from nico.babbling import BabbleConfig, BabbleDataset, Babbler, ready_robot, simulated_robot
 from nico.kinematics import ArmKinematics
 from nico.learning import Rbfn
@@ -278,4 +278,23 @@ class Development:
         result = joint_attention.experiment(seeds, variants, image_poses=image_poses, pointing_model=model)
         joint_attention.delay_figure(result["delays"], self.stage_dir("joint_attention") / "social_delay.png")
         m = result["metrics"]
-        return {**m, "sim_s": 60.0 * m["sim_minutes_per_100_samples"], "samples": 100}
+        on_robot = self._attend_on_robot()
+        robot = {f"robot_attention_{k}": v for k, v in on_robot.items() if isinstance(v, int | float)}
+        sim_s = 60.0 * m["sim_minutes_per_100_samples"] + on_robot["sim_s"]
+        return {**m, **robot, "on_robot": on_robot, "sim_s": sim_s, "samples": 100}
+
+    def _attend_on_robot(self) -> dict:
+        """§6.3.2's same-subject protocol on the simulated robot itself (nico attend): motors, the objects
+        located in the peripheral images, every frame of the caregiver's head rendered and estimated."""
+        train, test = (10, 3) if self.requested.quick else (100, 20)
+        result = embodied_attention.session(
+            self._forward_model().net,
+            ["dan"],
+            train,
+            test,
+            self.config.seed,
+            progress=lambda what, k, n: self.say("joint_attention", f"on the robot: {what} {k}/{n}"),
+        )
+        folder = self.stage_dir("joint_attention")
+        embodied_attention.velocity_figure(result["episodes"], 20, folder / "head_velocity.png")
+        return result["metrics"]

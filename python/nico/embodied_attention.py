@@ -14,9 +14,11 @@ frames of the arm's movement are rendered then. The arm is outside the foveal ca
 turns only by the body's sway under the arm's movement (thousandths of a degree; a test checks it), so these
 frames give what a render at each tick would.
 
-Object positions seen with the head down are moved into the frame the forward model was babbled in through
-the robot's model of its own neck (the scene's kinematics at the neck encoders' angles), not the simulator's
-truth. The caregiver's eye direction has no image estimator yet: the eye cue stays the noisy-truth one.
+The right arm alone cannot point at the objects far to the robot's left (its shoulder limits leave 10-14 deg
+to the line at best), so the robot turns its trunk toward the object until it lies where babbling saw the
+hand, its neck turning back to keep the caregiver in view, and points in the frame the forward model was
+babbled in, turned with the trunk. Object positions and those frames come from the robot's model of its own
+body (``nico.body_frames``: the scene's kinematics at its encoders' angles), not the simulator's truth. The caregiver's eye direction has no image estimator yet: the eye cue stays the noisy-truth one.
 """
 
 from __future__ import annotations
@@ -29,6 +31,7 @@ import numpy as np
 
 from nico import control, pointing_events, reaching, vision
 from nico._core import sim
+from nico.body_frames import BodyFrames, transform
 from nico.caregiver import OBJECTS_MM, SUBJECTS, Caregiver
 from nico.figures import pyplot, save_figure
 from nico.head_pose import HeadPoseCamera, angle_deg
@@ -47,7 +50,6 @@ from nico.kinematics import (
     PERIPHERAL_CAMERAS,
     SHOULDER_SITE,
     ArmKinematics,
-    eye_from_world,
 )
 from nico.learning import Rbfn
 from nico.paths import scene_path
@@ -56,6 +58,8 @@ from nico.robot import Robot
 from nico.robot_reach import REST_POSTURE_RAD
 
 SCENE = "joint_attention"
+#: The joints a point moves: the arm, the trunk, and the neck turning back.
+POINT_JOINTS = (*ARM_JOINTS, "waist", "neck_pan")
 #: The joints that aim the cameras.
 HEAD_JOINTS = (
     "neck_pitch",
@@ -78,6 +82,7 @@ class EmbodiedConfig:
     #: Re-commands after the movement against the servos' shortfall under gravity, read off the encoders...
     correction_rounds: int = 2
     correction_deg: float = 0.3  #: ...while some joint is further than this from the plan
+    trunk_turn: bool = True  #: turn the trunk toward the object (the right arm alone cannot point far left)
 
 
 @dataclasses.dataclass
@@ -88,6 +93,7 @@ class PointRecord:
     indicated: str  #: the object the true arm line passes closest to
     angle_deg: float  #: between the true arm line and the shoulder -> meant-object line
     duration_s: float  #: start to completion
+    waist_deg: float  #: how far it turned its trunk
 
 
 class EmbodiedRobot:
@@ -107,8 +113,9 @@ class EmbodiedRobot:
         self.robot = Robot.simulated(SCENE, seed)
         self.robot.calibrate()
         self.rng = np.random.default_rng(seed + 40_000)  # the eye-cue estimator's noise
-        self.arm = ArmKinematics(SCENE, keyframe="babble")  # its eye frame is the forward model's frame
-        self.body = sim.World(str(scene_path(SCENE)))  # the robot's model of its own body
+        self.arm = ArmKinematics(SCENE, keyframe="babble")  # the arm's limits and mid-range posture
+        self.frames = BodyFrames(SCENE)
+        self.familiar = net.predict(np.asarray(net.centers)).mean(axis=0)  # where babbling saw the hand
         w = self.config.face_width
         self.camera = HeadPoseCamera(w, w * 3 // 4, SCENE, self.robot.sim)
         t = self.config.table_width
@@ -116,13 +123,12 @@ class EmbodiedRobot:
         self.table = vision.StereoPipeline(vision.peripheral_rig_from_model(t, t * 3 // 4), colours)
         self.events = PointingEvents()
         self.episodes = 0
-        self.seen: dict[str, np.ndarray] = {}  #: where it saw the objects last [mm, forward model's frame]
+        self.seen: dict[str, np.ndarray] = {}  #: where it saw the objects last [mm, Fig. 6.5 frame]
         self.face_errors: list[float] = []  #: per rendered frame: estimated vs true head direction [deg]
         self.face_missed = 0  #: frames whose facial features were not all found
         self._last_pose = None
         self._home_posture = _keyframe("home")
         self._look_posture = _keyframe("look_table")
-        self._arm_index = [self.robot.driver.joint_index(n) for n in ARM_JOINTS]
         self.robot.command_positions(
             self._home_posture | dict(zip(ARM_JOINTS, REST_POSTURE_RAD, strict=True))
         )
@@ -137,63 +143,60 @@ class EmbodiedRobot:
         self.robot.tick(max(1, round(seconds * self.attention.frame_rate)))
 
     def locate_objects(self) -> dict[str, np.ndarray]:
-        """The objects the peripheral pair sees now, in the forward model's frame [mm]."""
+        """The objects the peripheral pair sees now, in the Fig. 6.5 frame [mm] (through the neck's model at
+        the encoders' angles)."""
         t = self.config.table_width
         left, right = (self.camera.renderer.render(c, t, t * 3 // 4) for c in PERIPHERAL_CAMERAS)
-        to_model = self.arm.eye_from_world @ np.linalg.inv(self._eye_from_world_measured())
+        to_home = self.frames.home_from_eye_at(self.robot.joint_names, self.robot.joint_positions())
         seen = {}
         for name in OBJECT_NAMES:
             found = self.table.locate(left, right, f"obj_{name}")
             if found.visible:
-                seen[name] = to_model[:3, :3] @ np.asarray(found.position_mm) + to_model[:3, 3]
+                seen[name] = transform(to_home, found.position_mm)
         return seen
 
-    def _eye_from_world_measured(self) -> np.ndarray:
-        q = self.body.joint_positions.copy()
-        measured = self.robot.joint_positions()
-        for name, value in zip(self.robot.joint_names, measured, strict=True):
-            q[self.body.joint_index(name)] = value
-        self.body.joint_positions = q
-        self.body.forward_kinematics()
-        return eye_from_world(self.body)
-
-    def _arm_deg(self) -> np.ndarray:
-        return np.degrees(self.robot.joint_positions()[self._arm_index])
+    def _deg(self, joints: tuple[str, ...]) -> np.ndarray:
+        q = self.robot.joint_positions()
+        return np.degrees([q[self.robot.driver.joint_index(n)] for n in joints])
 
     def point(
         self, name: str, target_mm: np.ndarray, on_tick: Callable[[], None] = lambda: None
     ) -> PointRecord:
-        """Points at ``target_mm`` (the forward model's frame): the blind plan, then one movement in which
-        every arm joint arrives at once, then up to ``correction_rounds`` re-commands that take out what the
-        encoders say the servos fell short under gravity; complete when the arm has come to rest."""
+        """Points at ``target_mm`` (the Fig. 6.5 frame): turns the trunk toward it (BodyFrames.trunk_turn, the
+        neck turning back to keep the caregiver in view) and plans the point blind in the model's frame at
+        that turn; one movement in which every joint arrives at once, then up to ``correction_rounds``
+        re-commands that take out what the encoders say the servos fell short under gravity; complete when
+        the arm has come to rest."""
         c, start = self.config, self.time_s
-        plan = reaching.point_at(self.net, self.arm, target_mm).theta
-        speeds = np.radians(np.abs(plan - self._arm_deg())) / c.point_s
+        waist = self.frames.trunk_turn(target_mm, self.familiar) if c.trunk_turn else 0.0
+        target = transform(self.frames.model_from_home(waist), target_mm)
+        arm = reaching.point_at(self.net, self.arm, target).theta
+        pan = self._home_posture["neck_pan"] - waist
+        plan = np.concatenate([arm, np.degrees([waist, pan])])
+        speeds = np.radians(np.abs(plan - self._deg(POINT_JOINTS))) / c.point_s
         command = plan.copy()
-        self._move_arm(
-            command, np.maximum(speeds, 0.05), round(c.point_s * self.attention.frame_rate), on_tick
-        )
+        self._move(command, np.maximum(speeds, 0.05), round(c.point_s * self.attention.frame_rate), on_tick)
         for _ in range(c.correction_rounds):
-            short = plan - self._arm_deg()
+            short = plan - self._deg(POINT_JOINTS)
             if np.abs(short).max() <= c.correction_deg:
                 break
             command = command + short
-            self._move_arm(command, np.full(len(plan), 0.5), 1, on_tick)
+            self._move(command, np.full(len(plan), 0.5), 1, on_tick)
         indicated, angles = self.arm_line()
-        return PointRecord(name, indicated, angles[name], self.time_s - start)
+        return PointRecord(name, indicated, angles[name], self.time_s - start, float(np.degrees(waist)))
 
-    def _move_arm(
+    def _move(
         self, command_deg: np.ndarray, speeds: np.ndarray, min_ticks: int, on_tick: Callable[[], None]
     ) -> None:
-        """Commands the arm (each joint at its own speed [rad/s]) and ticks until it rests after
+        """Commands the pointing joints (each at its own speed [rad/s]) and ticks until they rest after
         ``min_ticks``, at most settle_ticks more."""
-        for joint, goal, speed in zip(ARM_JOINTS, np.radians(command_deg), speeds, strict=True):
+        for joint, goal, speed in zip(POINT_JOINTS, np.radians(command_deg), speeds, strict=True):
             self.robot.command_positions({joint: goal}, max_velocity=float(speed))
-        previous = self._arm_deg()
+        previous = self._deg(POINT_JOINTS)
         for tick in range(min_ticks + self.config.settle_ticks):
             self.robot.tick()
             on_tick()
-            now = self._arm_deg()
+            now = self._deg(POINT_JOINTS)
             resting = np.abs(now - previous).max() <= self.config.settle_deg
             previous = now
             if tick + 1 >= min_ticks and resting:
@@ -210,7 +213,9 @@ class EmbodiedRobot:
         return min(angles, key=angles.get), angles
 
     def retract(self) -> None:
-        self.look(dict(zip(ARM_JOINTS, REST_POSTURE_RAD, strict=True)), self.attention.retract_s)
+        """The arm back to rest, the trunk and the neck back to face the caregiver."""
+        rest = dict(zip(ARM_JOINTS, REST_POSTURE_RAD, strict=True))
+        self.look(rest | {"waist": 0.0, "neck_pan": self._home_posture["neck_pan"]}, self.attention.retract_s)
 
     def watch(self, direction: np.ndarray) -> np.ndarray:
         """The caregiver's head turned to ``direction``, rendered and estimated: the estimate (the last one
@@ -310,13 +315,6 @@ def _keyframe(name: str) -> dict[str, float]:
     return {n: float(world.joint_positions[world.joint_index(n)]) for n in HEAD_JOINTS}
 
 
-def model_frame_objects(arm: ArmKinematics) -> dict[str, np.ndarray]:
-    """The objects' true positions in the forward model's frame [mm] (for scoring what the robot saw)."""
-    home = ArmKinematics(SCENE, keyframe="home").eye_from_world
-    to_model = arm.eye_from_world @ np.linalg.inv(home)
-    return {n: to_model[:3, :3] @ p + to_model[:3, 3] for n, p in OBJECTS_MM.items()}
-
-
 def session(
     net: Rbfn,
     subjects: list[str],
@@ -350,7 +348,6 @@ def session(
         answer = learner.answer(inputs)[0]
         trials.append((looked_at, answer, robot.answer_by_pointing(answer).indicated))
         progress("evaluation", k + 1, test)
-    truth = model_frame_objects(robot.arm)
     delays = np.array([e.measured_delay_s(a.box_frames) for e in episodes])
     frames = len(robot.face_errors) + robot.face_missed
     metrics = {
@@ -372,11 +369,13 @@ def session(
         "pointing_angle_mean_deg": float(np.mean([p.angle_deg for p in points])),
         "pointing_indicated_fraction": float(np.mean([p.indicated == p.meant for p in points])),
         "point_duration_mean_s": float(np.mean([p.duration_s for p in points])),
+        "trunk_turn_mean_deg": float(np.mean([p.waist_deg for p in points])),
         "object_error_mm_mean": float(
-            np.mean([np.linalg.norm(robot.seen[n] - truth[n]) for n in robot.seen])
+            np.mean([np.linalg.norm(robot.seen[n] - OBJECTS_MM[n]) for n in robot.seen])
         ),
         "objects_seen": len(robot.seen),
         "collection_sim_minutes": float(np.mean([e.sim_s for e in episodes]) * 100 / 60),
+        "sim_s": robot.time_s,
         "cv_accuracy": learner.cv_accuracy,
     }
     return {"metrics": metrics, "episodes": episodes}

@@ -83,10 +83,26 @@ STAGE_ROWS = {
             ("head_pose_image_error_deg", "head pose from rendered images, mean error [deg]", "-"),
             ("pointing_indicated_fraction", "objects the robot's own point indicates (of 6)", "all"),
             ("robot_pointing_mixed_rate", "mixed, the robot pointing with its model", "0.85"),
+            (
+                "robot_attention_recognition_rate",
+                "on the simulated robot (motors, every caregiver frame rendered), same subject",
+                "0.95",
+            ),
+            ("robot_attention_pointed_rate", "on the robot: trials whose answering point indicated it", "-"),
+            (
+                "robot_attention_head_pose_error_deg",
+                "on the robot: head pose error over its frames [deg]",
+                "-",
+            ),
+            ("robot_attention_delay_mean_s", "on the robot: social delay, mean [s]", "2.08"),
         ],
     ),
 }
-FIGURES = {"train": ["knee.png"], "reach": ["reach_errors.png"], "joint_attention": ["social_delay.png"]}
+FIGURES = {
+    "train": ["knee.png"],
+    "reach": ["reach_errors.png"],
+    "joint_attention": ["social_delay.png", "head_velocity.png"],
+}
 
 
 def _fmt(value) -> str:

@@ -36,16 +36,16 @@ def test_the_robot_locates_every_object_with_its_own_eyes_and_neck_model(model):
     robot = ea.EmbodiedRobot(Rbfn.load(str(model)))
     robot.look(ea._keyframe("look_table"), 1.5)
     seen = robot.locate_objects()
-    truth = ea.model_frame_objects(robot.arm)
     assert sorted(seen) == sorted(OBJECTS_MM)
-    errors = [np.linalg.norm(seen[n] - truth[n]) for n in seen]
+    errors = [np.linalg.norm(seen[n] - OBJECTS_MM[n]) for n in seen]
     # 35 mm cubes at 0.3-0.7 m, 640x480: the depth of a far cube is worth ~18 mm per pixel of disparity.
     assert max(errors) < 40.0
 
 
-def test_frames_of_the_arms_movement_rendered_at_completion_see_what_a_live_render_sees(model):
-    """The point moves only the arm, outside the foveal view: the camera itself turns by the body's sway alone
-    (thousandths of a degree), and the estimate stays as good as the estimator is."""
+def test_the_robot_points_at_every_object_turning_its_trunk_and_keeps_its_caregiver_in_view(model):
+    """The right arm cannot point far left alone: the trunk turns, the neck turns back. The point indicates
+    the object meant; the foveal camera ends looking where it did (the frames of the movement, rendered at
+    completion, see what a live render would), and the estimate stays as good as the estimator is."""
     from nico.head_pose import CAMERA, angle_deg
     from nico.learning import Rbfn
 
@@ -55,14 +55,28 @@ def test_frames_of_the_arms_movement_rendered_at_completion_see_what_a_live_rend
     robot.look(ea._keyframe("home"), 1.0)
     robot.camera.set_head(np.array([0.2, 0.1, -1.0]))
     before = np.asarray(robot.robot.sim.world.camera_pose(CAMERA))[:3, :3]
-    for name in ("LL", "RR", "B"):
-        robot.point(name, seen[name])
+    turns = {}
+    for name in OBJECTS_MM:
+        record = robot.point(name, seen[name])
+        turns[name] = record.waist_deg
+        assert record.indicated == name, record  # the caregiver follows the arm to the object meant
         after = np.asarray(robot.robot.sim.world.camera_pose(CAMERA))[:3, :3]
         turn = np.degrees(np.arccos(np.clip((np.trace(before.T @ after) - 1) / 2, -1, 1)))
-        assert turn < 0.01, name
+        assert turn < 0.5, name
         pose = robot.camera.estimate()
-        assert pose.found and angle_deg(np.asarray(pose.direction), robot.camera.true_direction()) < 1.0
+        # Seen from the turned trunk's viewpoint (a few cm aside) the estimate is off by about 1 deg.
+        assert pose.found and angle_deg(np.asarray(pose.direction), robot.camera.true_direction()) < 2.0
         robot.retract()
+    assert turns["RR"] > 15.0  # the far left one needs the trunk
+
+
+def test_without_the_trunk_the_right_arm_cannot_point_at_the_far_left_object(model):
+    from nico.learning import Rbfn
+
+    robot = ea.EmbodiedRobot(Rbfn.load(str(model)), config=ea.EmbodiedConfig(trunk_turn=False))
+    robot.look(ea._keyframe("look_table"), 1.5)
+    record = robot.point("RR", robot.locate_objects()["RR"])
+    assert record.waist_deg == 0.0 and record.angle_deg > 8.0
 
 
 def test_a_session_learns_from_rendered_frames_and_reports_what_it_measured(run):
@@ -76,7 +90,7 @@ def test_a_session_learns_from_rendered_frames_and_reports_what_it_measured(run)
     assert m["head_pose_error_deg"] < 1.0  # 0.40 deg mean at 320x240 over random poses (nico.head_pose)
     assert m["objects_seen"] == 6 and m["object_error_mm_mean"] < 30.0
     # The points were made by the motors from the model's plan; most indicate the object meant.
-    assert m["pointing_indicated_fraction"] >= 0.6 and 1.0 <= m["point_duration_mean_s"] <= 4.0
+    assert m["pointing_indicated_fraction"] >= 0.8 and 1.0 <= m["point_duration_mean_s"] <= 4.0
     assert 0.0 <= m["recognition_rate"] <= 1.0 and 0.0 <= m["pointed_rate"] <= 1.0
     for e in episodes:
         assert e.subject == "dan" and e.pointed_at in OBJECTS_MM
