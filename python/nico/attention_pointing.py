@@ -1,8 +1,9 @@
 """The robot's point in a joint-attention episode (§6.2: look back at the caregiver and point, blind, from the
 learned forward model). The object, seen with the head at ``home`` (where the Fig. 6.5 frame of the objects
-is defined), is moved into the frame the forward model was babbled in and pointed at by
-``reaching.point_at``; the caregiver follows the arm, to the object the arm line passes closest to — so a
-poor point sends the caregiver's gaze, and the learning sample, elsewhere.
+is defined), is moved into the frame the forward model was babbled in, turned with the trunk as the robot
+turns toward the object (``BodyFrames.trunk_turn``: the right arm alone cannot point far left), and pointed
+at by ``reaching.point_at``; the caregiver follows the arm, to the object the arm line passes closest to —
+so a poor point sends the caregiver's gaze, and the learning sample, elsewhere.
 """
 
 from __future__ import annotations
@@ -12,33 +13,40 @@ import functools
 import numpy as np
 
 from nico import control, reaching
+from nico.body_frames import WAIST, BodyFrames, transform
 from nico.caregiver import OBJECTS_MM
 from nico.kinematics import ArmKinematics
 from nico.learning import Rbfn
+
+SCENE = "joint_attention"
 
 
 class RobotPointer:
     """Points at the joint-attention objects with a saved forward model; each object's point is computed
     once (it is deterministic: from the mid-range posture, blind)."""
 
-    def __init__(self, model_path: str):
+    def __init__(self, model_path: str, trunk_turn: bool = True):
         self.net = Rbfn.load(model_path)
-        self.arm = ArmKinematics("joint_attention", keyframe="babble")  # the frame babbling taught the model
-        home = ArmKinematics("joint_attention", keyframe="home")
-        self._model_from_home = self.arm.eye_from_world @ np.linalg.inv(home.eye_from_world)
-        self.targets = {name: self._to_model_frame(p) for name, p in OBJECTS_MM.items()}
+        self.frames = BodyFrames(SCENE)
+        self.trunk_turn = trunk_turn
+        self.familiar = self.net.predict(np.asarray(self.net.centers)).mean(axis=0)
         self._points: dict[str, tuple[str, float]] = {}
-
-    def _to_model_frame(self, point_mm: np.ndarray) -> np.ndarray:
-        return self._model_from_home[:3, :3] @ point_mm + self._model_from_home[:3, 3]
 
     def point(self, name: str) -> tuple[str, float]:
         """Points at object ``name``: (the object the true arm line passes closest to, the angle [deg] between
         the arm line and the shoulder -> ``name`` line)."""
         if name not in self._points:
-            theta = reaching.point_at(self.net, self.arm, self.targets[name]).theta
-            shoulder, hand = self.arm.shoulder_mm(), self.arm(theta)
-            angles = {o: control.pointing_angle(shoulder, hand, t) for o, t in self.targets.items()}
+            target = OBJECTS_MM[name]
+            waist = self.frames.trunk_turn(target, self.familiar) if self.trunk_turn else 0.0
+            # The exact arm with the trunk turned; its eye frame is the model's frame at that turn.
+            arm = ArmKinematics(SCENE, posture={WAIST: waist}, keyframe="babble")
+            to_model = self.frames.model_from_home(waist)
+            theta = reaching.point_at(self.net, arm, transform(to_model, target)).theta
+            shoulder, hand = arm.shoulder_mm(), arm(theta)
+            angles = {
+                o: control.pointing_angle(shoulder, hand, transform(to_model, p))
+                for o, p in OBJECTS_MM.items()
+            }
             self._points[name] = (min(angles, key=angles.get), angles[name])
         return self._points[name]
 

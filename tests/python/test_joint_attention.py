@@ -114,7 +114,11 @@ def test_the_caregiver_follows_the_robots_arm_to_the_object_it_indicates(tmp_pat
     robot = RobotPointer(path)
     points = {name: robot.point(name) for name in OBJECTS_MM}
     assert all(o in OBJECTS_MM and np.isfinite(a) and a >= 0 for o, a in points.values())
-    assert sum(o == n for n, (o, _) in points.items()) >= 3  # most objects are indicated by their own point
+    # Turning its trunk toward each object, the robot's point indicates every one; the right arm alone
+    # cannot point at the far-left ones.
+    assert all(o == n for n, (o, _) in points.items()), points
+    alone = RobotPointer(path, trunk_turn=False)
+    assert alone.point("R")[1] > 8.0 and alone.point("RR")[1] > 8.0
     # An episode's caregiver answers the indicated object, not the intended one.
     config = ja.AttentionConfig(pointing_model=path)
     care = Caregiver(dataclasses.replace(SUBJECTS["ada"], wrong_object_p=0.0), 3)
