@@ -10,15 +10,16 @@ hold, retract; start, completion and retraction go out as pointing events. The c
 the object its true line passes closest to, as a person watching it would, after her social delay.
 
 The caregiver's response depends on where the arm ends, so it is drawn when the point completes and the
-frames of the arm's movement are rendered then. The arm is outside the foveal camera's view and the camera
-turns only by the body's sway under the arm's movement (thousandths of a degree; a test checks it), so these
-frames give what a render at each tick would.
+frames of the arm's movement are rendered then, from where the camera has come to rest: the arm is outside
+the foveal camera's view and the neck turns back as the trunk turns, so the camera ends within half a degree
+of where it looked before (a test checks it), and the estimator takes the camera's pose into account.
 
 The right arm alone cannot point at the objects far to the robot's left (its shoulder limits leave 10-14 deg
 to the line at best), so the robot turns its trunk toward the object until it lies where babbling saw the
 hand, its neck turning back to keep the caregiver in view, and points in the frame the forward model was
 babbled in, turned with the trunk. Object positions and those frames come from the robot's model of its own
-body (``nico.body_frames``: the scene's kinematics at its encoders' angles), not the simulator's truth. The caregiver's eye direction has no image estimator yet: the eye cue stays the noisy-truth one.
+body (``nico.body_frames``: the scene's kinematics at its encoders' angles), not the simulator's truth.
+The caregiver's eye direction has no image estimator yet: the eye cue stays the noisy-truth one.
 """
 
 from __future__ import annotations
@@ -340,13 +341,15 @@ def session(
         episodes.append(episode)
         points.append(record)
         progress("learning", k + 1, train)
-    learner = AttentionLearner(training_inputs(episodes, a), [e.pointed_at for e in episodes], a)
+    inputs = training_inputs(episodes, a)
+    learner = AttentionLearner(inputs, [e.pointed_at for e in episodes], a)
     testers = [Caregiver(SUBJECTS[s], seed + 20_000 + i) for i, s in enumerate(test_subjects or subjects)]
-    trials = []
+    trials, test_inputs = [], []
     for k in range(test):
-        looked_at, inputs, _ = robot.test_episode(testers[k % len(testers)], rng)
-        answer = learner.answer(inputs)[0]
+        looked_at, x, _ = robot.test_episode(testers[k % len(testers)], rng)
+        answer = learner.answer(x)[0]
         trials.append((looked_at, answer, robot.answer_by_pointing(answer).indicated))
+        test_inputs.append(x)
         progress("evaluation", k + 1, test)
     delays = np.array([e.measured_delay_s(a.box_frames) for e in episodes])
     frames = len(robot.face_errors) + robot.face_missed
@@ -378,7 +381,8 @@ def session(
         "sim_s": robot.time_s,
         "cv_accuracy": learner.cv_accuracy,
     }
-    return {"metrics": metrics, "episodes": episodes}
+    samples = {"train": (inputs, [e.pointed_at for e in episodes]), "test": (np.array(test_inputs), trials)}
+    return {"metrics": metrics, "episodes": episodes, "samples": samples}
 
 
 def velocity_figure(episodes: list[Episode], box_frames: int, path, per_subject: int = 3):
@@ -395,5 +399,30 @@ def velocity_figure(episodes: list[Episode], box_frames: int, path, per_subject:
             ylabel="head speed [deg/s]", title=f"caregiver {subject}: rendered head pose, box {box_frames}"
         )
     axes[-1, 0].set_xlabel("time since pointing completion [s] (dotted: measured social delay)")
+    fig.tight_layout()
+    return save_figure(fig, path)
+
+
+def samples_figure(samples: dict, path):
+    """The head-pose samples the robot collected (left, by the object it pointed at) and the evaluation's
+    (right, by the object the caregiver looked at), as yaw and pitch (Fig. 6.8)."""
+    plt = pyplot()
+    fig, axes = plt.subplots(1, 2, figsize=(9, 4), sharex=True, sharey=True)
+    train_x, train_objects = samples["train"]
+    test_x, trials = samples["test"]
+    colours = dict(zip(OBJECT_NAMES, plt.get_cmap("tab10").colors, strict=False))
+    for ax, x, objects, title in (
+        (axes[0], train_x, train_objects, "learning samples (object pointed at)"),
+        (axes[1], test_x, [t[0] for t in trials], "evaluation (object looked at)"),
+    ):
+        for name in OBJECT_NAMES:
+            rows = np.array([o == name for o in objects], bool)
+            if rows.any():
+                ax.scatter(x[rows, 0], x[rows, 1], s=14, color=colours[name], label=name)
+        ax.set(xlabel="head yaw [deg]", title=title)
+        ax.invert_yaxis()
+    axes[0].set_ylabel("head pitch [deg] (down)")
+    axes[0].legend(fontsize=7, title="object")
+    fig.suptitle("Head poses from rendered frames (Fig. 6.8)")
     fig.tight_layout()
     return save_figure(fig, path)

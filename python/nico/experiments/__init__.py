@@ -92,7 +92,16 @@ def _save(dataset: BabbleDataset, path: Path) -> None:
 
 
 def _registry() -> dict:
-    from nico.experiments import attention, cameras, encoders, itga_resolution, perception, rbfn, reaching
+    from nico.experiments import (
+        attend,
+        attention,
+        cameras,
+        encoders,
+        itga_resolution,
+        perception,
+        rbfn,
+        reaching,
+    )
 
     return {
         "encoders": encoders,
@@ -102,6 +111,7 @@ def _registry() -> dict:
         "itga_resolution": itga_resolution,
         "reaching": reaching,
         "attention": attention,
+        "attend": attend,
     }
 
 
@@ -114,6 +124,7 @@ EXPERIMENTS = {
     "itga_resolution": "Figs. 4.8–4.10 ITGA variants at 320x240 and 80x60 (simulated stereo error)",
     "reaching": "§4.3, §5.1 (Fig. 5.4), §5.2 (Fig. 5.9) on rendered babbling: reaching, neck, pointing",
     "attention": "§6.3.2, Figs. 6.7 and 6.9, Table 6.1: joint attention with five simulated caregivers",
+    "attend": "§6.3 on the simulated robot, Figs. 6.6 and 6.8: the mixed protocol, every frame rendered",
 }
 
 
