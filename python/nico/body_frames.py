@@ -44,6 +44,11 @@ class BodyFrames:
         self.world.forward_kinematics()
         return eye_from_world(self.world)
 
+    def camera_pose_at(self, camera: str, names: Sequence[str], positions: Sequence[float]) -> np.ndarray:
+        """Camera -> world (4x4 [m]) with the joints at ``positions`` [rad]."""
+        self.eye_from_world_at(names, positions)
+        return np.asarray(self.world.camera_pose(camera))
+
     def home_from_eye_at(self, names: Sequence[str], positions: Sequence[float]) -> np.ndarray:
         """Eye frame at those angles -> the Fig. 6.5 frame."""
         return self.home_from_world @ np.linalg.inv(self.eye_from_world_at(names, positions))

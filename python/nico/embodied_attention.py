@@ -35,6 +35,7 @@ from nico._core import sim
 from nico.body_frames import BodyFrames, transform
 from nico.caregiver import OBJECTS_MM, SUBJECTS, Caregiver
 from nico.figures import pyplot, save_figure
+from nico.head_pose import CAMERA as FACE_CAMERA
 from nico.head_pose import HeadPoseCamera, angle_deg
 from nico.joint_attention import (
     OBJECT_NAMES,
@@ -219,10 +220,12 @@ class EmbodiedRobot:
         self.look(rest | {"waist": 0.0, "neck_pan": self._home_posture["neck_pan"]}, self.attention.retract_s)
 
     def watch(self, direction: np.ndarray) -> np.ndarray:
-        """The caregiver's head turned to ``direction``, rendered and estimated: the estimate (the last one
-        while the features are not all found; the reference pose before any)."""
+        """The caregiver's head turned to ``direction``, rendered and estimated, the camera where the body
+        model puts it at the encoders' angles: the estimate (the last one while the features are not all
+        found; the reference pose before any)."""
         self.camera.set_head(direction)
-        pose = self.camera.estimate()
+        camera = self.frames.camera_pose_at(FACE_CAMERA, self.robot.joint_names, self.robot.joint_positions())
+        pose = self.camera.estimate(camera_pose=camera)
         if pose.found:
             self._last_pose = np.asarray(pose.direction)
             self.face_errors.append(angle_deg(self._last_pose, self.camera.true_direction()))

@@ -109,13 +109,11 @@ class HeadPoseCamera:
         self.features, self.facing = head_model(scene)
         self.head_position = np.asarray(simulator.truth.caregiver_head().position)
 
-    def estimator(self) -> HeadPoseEstimator:
-        """The estimator for the camera where it is now (camera -> eye frame from the current posture)."""
-        camera_to_eye = (
-            self.eye_from_world
-            @ np.asarray(self.simulator.world.camera_pose(CAMERA))
-            @ np.diag([1e-3, 1e-3, 1e-3, 1.0])
-        )
+    def estimator(self, camera_pose: np.ndarray | None = None) -> HeadPoseEstimator:
+        """The estimator for the camera at ``camera_pose`` (camera -> world, 4x4 [m]; by default where the
+        simulator has it now: a robot passes its own body model's, nico.body_frames)."""
+        pose = np.asarray(self.simulator.world.camera_pose(CAMERA)) if camera_pose is None else camera_pose
+        camera_to_eye = self.eye_from_world @ pose @ np.diag([1e-3, 1e-3, 1e-3, 1.0])
         return HeadPoseEstimator(self.camera, HeadPoseConfig(self.features, self.facing, camera_to_eye))
 
     def _world_from_eye(self) -> np.ndarray:
@@ -136,9 +134,10 @@ class HeadPoseCamera:
     def render(self) -> np.ndarray:
         return self.renderer.render(CAMERA, *self.size)
 
-    def estimate(self, image: np.ndarray | None = None) -> HeadPose:
-        """The head pose in ``image``, by default a fresh render of the foveal camera."""
-        return self.estimator().estimate(self.render() if image is None else image)
+    def estimate(self, image: np.ndarray | None = None, camera_pose: np.ndarray | None = None) -> HeadPose:
+        """The head pose in ``image``, by default a fresh render of the foveal camera (``estimator`` for
+        ``camera_pose``)."""
+        return self.estimator(camera_pose).estimate(self.render() if image is None else image)
 
 
 def _level_completion(x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
