@@ -129,8 +129,8 @@ class EmbodiedRobot:
         self.face_errors: list[float] = []  #: per rendered frame: estimated vs true head direction [deg]
         self.face_missed = 0  #: frames whose facial features were not all found
         self._last_pose = None
-        self._home_posture = _keyframe("home")
-        self._look_posture = _keyframe("look_table")
+        self._home_posture = head_posture("home")
+        self._look_posture = head_posture("look_table")
         self.robot.command_positions(
             self._home_posture | dict(zip(ARM_JOINTS, REST_POSTURE_RAD, strict=True))
         )
@@ -312,7 +312,7 @@ class EmbodiedRobot:
         return record
 
 
-def _keyframe(name: str) -> dict[str, float]:
+def head_posture(name: str) -> dict[str, float]:
     """The head joints' positions in one of the scene's keyframes [rad]."""
     world = sim.World(str(scene_path(SCENE)))
     world.reset_to_keyframe(name)

@@ -34,7 +34,7 @@ def test_the_robot_locates_every_object_with_its_own_eyes_and_neck_model(model):
     from nico.learning import Rbfn
 
     robot = ea.EmbodiedRobot(Rbfn.load(str(model)))
-    robot.look(ea._keyframe("look_table"), 1.5)
+    robot.look(ea.head_posture("look_table"), 1.5)
     seen = robot.locate_objects()
     assert sorted(seen) == sorted(OBJECTS_MM)
     errors = [np.linalg.norm(seen[n] - OBJECTS_MM[n]) for n in seen]
@@ -50,9 +50,9 @@ def test_the_robot_points_at_every_object_turning_its_trunk_and_keeps_its_caregi
     from nico.learning import Rbfn
 
     robot = ea.EmbodiedRobot(Rbfn.load(str(model)))
-    robot.look(ea._keyframe("look_table"), 1.5)
+    robot.look(ea.head_posture("look_table"), 1.5)
     seen = robot.locate_objects()
-    robot.look(ea._keyframe("home"), 1.0)
+    robot.look(ea.head_posture("home"), 1.0)
     robot.camera.set_head(np.array([0.2, 0.1, -1.0]))
     before = np.asarray(robot.robot.sim.world.camera_pose(CAMERA))[:3, :3]
     turns = {}
@@ -74,7 +74,7 @@ def test_without_the_trunk_the_right_arm_cannot_point_at_the_far_left_object(mod
     from nico.learning import Rbfn
 
     robot = ea.EmbodiedRobot(Rbfn.load(str(model)), config=ea.EmbodiedConfig(trunk_turn=False))
-    robot.look(ea._keyframe("look_table"), 1.5)
+    robot.look(ea.head_posture("look_table"), 1.5)
     record = robot.point("RR", robot.locate_objects()["RR"])
     assert record.waist_deg == 0.0 and record.angle_deg > 8.0
 
