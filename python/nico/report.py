@@ -70,8 +70,9 @@ STAGE_ROWS = {
         ],
     ),
     "joint_attention": (
-        "Joint attention: pointing, a simulated caregiver's response, head pose -> object (Ch. 6; "
-        "head pose from the noisy-truth estimator with the image-based estimator's error)",
+        "Joint attention: pointing, a simulated caregiver's response, head pose -> object (Ch. 6; the "
+        "protocols with the noisy-truth head pose of the image-based estimator's error, then on the robot "
+        "itself, every frame rendered)",
         [
             ("same_subject_rate", "same subject (80 train / 20 test)", "0.95"),
             ("cross_subject_rate", "across subjects", "0.62"),
@@ -81,7 +82,11 @@ STAGE_ROWS = {
             ("social_delay_sd_s", "social delay, sd [s]", "0.67"),
             ("sim_minutes_per_100_samples", "simulated minutes per 100 samples", "< 30"),
             ("head_pose_image_error_deg", "head pose from rendered images, mean error [deg]", "-"),
-            ("pointing_indicated_fraction", "objects the robot's own point indicates (of 6)", "all"),
+            (
+                "pointing_indicated_fraction",
+                "share of the six objects the robot's own point indicates",
+                "all",
+            ),
             ("robot_pointing_mixed_rate", "mixed, the robot pointing with its model", "0.85"),
             (
                 "robot_attention_recognition_rate",
