@@ -179,7 +179,8 @@ void bind_reach_controller(py::module_& m) {
                        const std::optional<Array>& upper, std::optional<Eigen::Index> num_joints, double step_size,
                        int max_steps, double damping, double tolerance, const py::object& null_space, bool pointing,
                        double kappa_threshold, std::vector<int> elbow_columns, bool latch, double min_progress,
-                       bool redistribute_at_limits, int stall_steps, double stall_mm) {
+                       bool redistribute_at_limits, int stall_steps, double stall_mm,
+                       const std::optional<Array>& shoulder_estimate) {
              control::ReachControllerOptions o;
              o.itga.limits = limits_of(lower, upper);
              const Eigen::Index d = joints_of(num_joints, o.itga.limits, forward, jacobian);
@@ -197,6 +198,8 @@ void bind_reach_controller(py::module_& m) {
                o.pointing->min_progress = min_progress;
                o.pointing->stall_steps = stall_steps;
                o.pointing->stall_mm = stall_mm;
+               if (shoulder_estimate)
+                 o.pointing->shoulder_estimate = point_arg(*shoulder_estimate, "shoulder_estimate");
              }
              return ReachController(forward_of(forward, d), jacobian_of(jacobian, d), d, std::move(o));
            }),
@@ -204,7 +207,8 @@ void bind_reach_controller(py::module_& m) {
            py::arg("step_size"), py::arg("max_steps"), py::arg("damping"), py::arg("tolerance"), py::arg("null_space"),
            py::arg("pointing"), py::arg("kappa_threshold"), py::arg("elbow_columns"), py::arg("latch"),
            py::arg("min_progress"), py::arg("redistribute_at_limits") = false, py::arg("stall_steps") = 0,
-           py::arg("stall_mm") = 1.0, py::keep_alive<1, 2>(),  // an Rbfn's fast path holds a pointer to it
+           py::arg("stall_mm") = 1.0, py::arg("shoulder_estimate") = py::none(),
+           py::keep_alive<1, 2>(),  // an Rbfn's fast path holds a pointer to it
            py::keep_alive<1, 3>())
       .def(
           "set_target", [](ReachController& c, const Array& target) { c.set_target(point_arg(target, "target")); },
@@ -299,7 +303,8 @@ void bind_control(py::module_& m) {
       [](const py::object& forward, const py::object& jacobian, const Array& theta0, const Array& target,
          double step_size, int max_steps, const py::object& feedback, const std::optional<Array>& lower,
          const std::optional<Array>& upper, double damping, double kappa_threshold, std::vector<int> elbow_columns,
-         bool latch, double min_progress, int stall_steps, double stall_mm) {
+         bool latch, double min_progress, int stall_steps, double stall_mm,
+         const std::optional<Array>& shoulder_estimate) {
         const Eigen::VectorXd q0 = vector_arg(theta0, "theta0");
         const Eigen::Vector3d xt = point_arg(target, "target");
         const auto f = forward_of(forward, q0.size());
@@ -316,6 +321,7 @@ void bind_control(py::module_& m) {
         o.min_progress = min_progress;
         o.stall_steps = stall_steps;
         o.stall_mm = stall_mm;
+        if (shoulder_estimate) o.shoulder_estimate = point_arg(*shoulder_estimate, "shoulder_estimate");
         ReachResult r;
         {
           py::gil_scoped_release release;
@@ -326,7 +332,8 @@ void bind_control(py::module_& m) {
       py::arg("forward"), py::arg("jacobian"), py::arg("theta0"), py::arg("target"), py::arg("step_size"),
       py::arg("max_steps"), py::arg("feedback"), py::arg("lower"), py::arg("upper"), py::arg("damping"),
       py::arg("kappa_threshold"), py::arg("elbow_columns"), py::arg("latch"), py::arg("min_progress"),
-      py::arg("stall_steps") = 0, py::arg("stall_mm") = 1.0, "Pointing (§5.2); use nico.point.");
+      py::arg("stall_steps") = 0, py::arg("stall_mm") = 1.0, py::arg("shoulder_estimate") = py::none(),
+      "Pointing (§5.2); use nico.point.");
 
   bind_reach_controller(m);
 

@@ -125,6 +125,7 @@ def point(
     stall_steps: int = 0,
     stall_mm: float = 1.0,
     shoulder: Sequence[float] | np.ndarray | None = None,
+    shoulder_estimate: Sequence[float] | np.ndarray | None = None,
 ) -> ReachResult:
     """Reach for ``target``, pointing at it when it is out of reach (§5.2, Eq. 5.8/5.9).
 
@@ -136,7 +137,9 @@ def point(
     "converged" (reachable after all), "aligned" (‖J'Δθ'‖ < ``min_progress`` mm), "singular" or "max_steps";
     ``truncated`` marks the pointing steps. With ``shoulder`` (mm, evaluation only — the controller
     never uses it) the result gets ``pointing_angle``: degrees between shoulder→x~(final) and
-    shoulder→target.
+    shoulder→target. With ``shoulder_estimate`` (mm, the robot's own estimate, e.g.
+    ``reaching.shoulder_estimate``) the pointing steps aim the hand at its place on the
+    estimate→target line instead of at the target (C++ shoulder_aim.hpp; "aligned" once within 0.05 mm).
     """
     theta0 = _vector(theta0, "theta0")
     target = _vector(target, "target")
@@ -158,6 +161,7 @@ def point(
         float(min_progress),
         int(stall_steps),
         float(stall_mm),
+        None if shoulder_estimate is None else _vector(shoulder_estimate, "shoulder_estimate"),
     )
     if shoulder is not None:
         hand = result.positions[-1] if result.steps else result.position_start
@@ -176,7 +180,7 @@ class ReachController(_CoreReachController):
     A NaN joint state holds the last command. Feeding each command back as the next ``theta`` gives
     the path of ``itga`` (or of ``point`` with ``pointing=True``) with the same arguments.
     ``forward`` / ``jacobian`` as for :func:`itga`; ``num_joints`` is needed only when neither the
-    limits nor an Rbfn tell it.
+    limits nor an Rbfn tell it. ``shoulder_estimate`` (with ``pointing``): as for :func:`point`.
     """
 
     def __init__(
@@ -199,6 +203,7 @@ class ReachController(_CoreReachController):
         redistribute_at_limits: bool = False,
         stall_steps: int = 0,
         stall_mm: float = 1.0,
+        shoulder_estimate: Sequence[float] | np.ndarray | None = None,
     ) -> None:
         rows = None if joint_limits is None else len(joint_limits)
         lower, upper = _limits(joint_limits, rows)
@@ -221,4 +226,5 @@ class ReachController(_CoreReachController):
             bool(redistribute_at_limits),
             int(stall_steps),
             float(stall_mm),
+            None if shoulder_estimate is None else _vector(shoulder_estimate, "shoulder_estimate"),
         )

@@ -85,15 +85,23 @@ def reach_tests(
 
 
 def pointing_tests(model: reaching.ForwardModel, config: ReachConfig) -> dict:
-    """§5.2: the final angle to the shoulder-target line at out-of-reach targets, blind and with feedback."""
+    """§5.2: the final angle to the shoulder-target line at out-of-reach targets, blind and with feedback
+    (aimed with the shoulder estimated from f̃), and blind as Eq. 5.9 has it ("blind_unaimed")."""
     arm = ArmKinematics()
     fine_rig = vision.peripheral_rig_from_model(config.feedback_width, config.feedback_width * 3 // 4)
     far = reaching.pointing_targets(
         arm, fine_rig, config.pointing_targets, np.random.default_rng(config.seed + 1)
     )
+    shoulder = reaching.shoulder_estimate(model.net)
     pointing = {}
-    for name, feedback in (("blind", None), ("feedback", reaching.analytic_feedback(arm, fine_rig))):
-        results = [reaching.point_at(model.net, arm, t, feedback=feedback) for t in far]
+    runs = (
+        ("blind", None, True),
+        ("feedback", reaching.analytic_feedback(arm, fine_rig), True),
+        ("blind_unaimed", None, False),
+    )
+    for name, feedback, aim in runs:
+        options = {"shoulder_estimate": shoulder} if aim else {}
+        results = [reaching.point_at(model.net, arm, t, feedback=feedback, aim=aim, **options) for t in far]
         angles = [reaching.pointing_angle_deg(arm, r.theta, t) for r, t in zip(results, far, strict=True)]
         pointing[name] = {
             **_angle_summary(angles),
@@ -107,6 +115,8 @@ def pointing_tests(model: reaching.ForwardModel, config: ReachConfig) -> dict:
         control.pointing_angle(arm.elbow_mm(a.theta), arm(a.theta), t)
         for a, t in zip(adult, far, strict=True)
     ]
+    # evaluation only: how far the robot's estimate lies from its true shoulder
+    pointing["shoulder_estimate_error_mm"] = float(np.linalg.norm(shoulder - arm.shoulder_mm()))
     pointing["adult"] = {
         **_angle_summary(forearm),
         "aligned": float(np.mean([a.aligned for a in adult])),

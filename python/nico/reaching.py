@@ -14,6 +14,7 @@ import numpy as np
 
 from nico import control, learning, vision
 from nico.kinematics import ArmKinematics
+from nico.shoulder_estimate import shoulder_from_model
 
 #: Margins tried by the knee heuristic [mm] (the size-versus-margin curve of Fig. 4.5).
 DEFAULT_MARGINS_MM = np.round(np.arange(0.5, 12.01, 0.25), 2)
@@ -210,13 +211,29 @@ def _seen(rig: vision.StereoRig, point_mm: np.ndarray, border_margin_px: float =
     return vision.perceive_point(rig, point_mm, options).visible
 
 
+def shoulder_estimate(net: learning.Rbfn) -> np.ndarray:
+    """The shoulder centre [mm] as the robot finds it in its forward model (nico.shoulder_estimate), for
+    pointing's aim (``shoulder_estimate=`` of control.point and control.ReachController)."""
+    return shoulder_from_model(net)
+
+
 def point_at(
-    net: learning.Rbfn, arm: ArmKinematics, target: np.ndarray, step_size: float = 10.0, **options
+    net: learning.Rbfn,
+    arm: ArmKinematics,
+    target: np.ndarray,
+    step_size: float = 10.0,
+    aim: bool = True,
+    **options,
 ) -> control.ReachResult:
     """§5.2: ITGA(f̃,J̃) that, once κ(J̃) passes the threshold or the reach stalls, drives the two shoulder
     joints alone (J' is 3×2 as in the thesis): the elbow and — on Nico's six-joint arm — the wrist columns
-    are dropped. Damped (POINTING_DAMPING) in both phases."""
+    are dropped. Damped (POINTING_DAMPING) in both phases. With ``aim`` (beyond the thesis) the shoulder
+    steps aim the hand at its place on the line from the shoulder — as f̃ places it (shoulder_estimate) —
+    through the target, so the arm ends on that line although J̃'s columns point a few degrees off near
+    the stretched arm; ``aim=False``: J̃'#(xt − x̃) as in Eq. 5.9."""
     options = {"damping": POINTING_DAMPING, **POINTING_STALL, **options}
+    if aim and "shoulder_estimate" not in options:
+        options["shoulder_estimate"] = shoulder_estimate(net)
     return control.point(
         net,
         net,

@@ -2,8 +2,9 @@
 ball is found in the peripheral images, then the C++ ReachController steps once per tick from the encoders'
 θ and the motors follow each command. Reaching: 10 mm steps on the forward model until it predicts the hand
 within 50 mm, then 5 mm steps with the hand seen at 640×480 whenever it is visible (the target as first
-seen at 320×240). Pointing: blind 10 mm steps of ITGA that turn into shoulder-only steps (reaching.point_at's
-settings). Scored by the true hand, shoulder and target.
+seen at 320×240). Pointing: blind 10 mm steps of ITGA that turn into shoulder-only steps aimed at the line
+from the shoulder, as the forward model places it, through the target (reaching.point_at's settings).
+Scored by the true hand, shoulder and target.
 """
 
 from __future__ import annotations
@@ -54,6 +55,7 @@ class RobotReacher:
         self.index = [robot.driver.joint_index(n) for n in ARM_JOINTS]
         ranges = {j.name: (j.range_min, j.range_max) for j in robot.sim.world.joints}
         self.limits = np.degrees([ranges[n] for n in ARM_JOINTS])
+        self.shoulder = reaching.shoulder_estimate(net)  # where f~ places the shoulder: pointing's aim
         self.pipelines = {
             w: vision.ball_pipeline(vision.peripheral_rig_from_model(w, w * 3 // 4), min_area_fraction=0.7)
             for w in (self.config.coarse_width, self.config.fine_width)
@@ -147,7 +149,8 @@ class RobotReacher:
 
     def point(self, target_world_m: np.ndarray) -> dict:
         """Point at an out-of-reach target ball, blind: the ReachController in pointing mode with
-        reaching.point_at's settings, one step per tick. Returns what happened, with the true angle between
+        reaching.point_at's settings (aimed at the line from the shoulder as f~ places it), one step per
+        tick. Returns what happened, with the true angle between
         the arm line (shoulder -> hand ball) and the shoulder -> target line."""
         target = self._see_target(target_world_m)
         if target is None:
@@ -161,6 +164,7 @@ class RobotReacher:
             pointing=True,
             elbow_columns=reaching.NON_SHOULDER_COLUMNS,
             damping=reaching.POINTING_DAMPING,
+            shoulder_estimate=self.shoulder,
             **reaching.POINTING_STALL,
         )
         controller.set_target(target)

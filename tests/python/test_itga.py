@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from nico.control import ReachResult, condition_number, itga, point, pointing_angle
 from nico.learning import Rbfn
+from nico.shoulder_estimate import shoulder_from_model
 
 SHOULDER = np.array([40.0, -30.0, 20.0])
 UPPER, LOWER = 120.0, 110.0
@@ -204,6 +205,27 @@ def test_pointing_with_a_learned_model(net):
         r = point(net, net, MID, t, joint_limits=LIMITS)
         assert np.all(np.isfinite(r.theta))
         assert pointing_angle(SHOULDER, forward(r.theta), t) < 5.0
+
+
+def test_pointing_aimed_at_the_shoulder_the_learned_model_implies(net):
+    """The shoulder as the learned model places it (the lines along j1 x j2 meet there), and pointing that
+    aims the hand at its place on that shoulder's line through the target."""
+    estimate = shoulder_from_model(net)
+    assert np.linalg.norm(estimate - SHOULDER) < 5.0
+    rng = np.random.default_rng(12)
+    plain, aimed = [], []
+    for _ in range(5):
+        q = rng.uniform([0, 20, -20, 0], [80, 60, 20, 0])
+        direction = forward(q) - SHOULDER
+        t = SHOULDER + 450.0 * direction / np.linalg.norm(direction)
+        options = {"joint_limits": LIMITS, "damping": 0.5}
+        plain.append(pointing_angle(SHOULDER, forward(point(net, net, MID, t, **options).theta), t))
+        r = point(net, net, MID, t, shoulder_estimate=estimate, **options)
+        assert r.stop_reason == "aligned" and r.truncated[-1]
+        aimed.append(pointing_angle(SHOULDER, forward(r.theta), t))
+    assert max(aimed) < 1.0 and np.mean(aimed) < np.mean(plain)
+    with pytest.raises(ValueError):
+        point(net, net, MID, t, joint_limits=LIMITS, shoulder_estimate=[np.nan, 0.0, 0.0])
 
 
 def test_pointing_angle_and_condition_number():

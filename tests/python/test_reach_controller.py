@@ -65,6 +65,19 @@ def test_pointing_follows_point():
     assert batch.stop_reason == "aligned" and controller.state == ReachState.POINTING
 
 
+def test_aimed_pointing_follows_point():
+    direction = forward([30.0, 40.0, 0.0, 0.0]) - SHOULDER
+    target = SHOULDER + 500.0 * direction / np.linalg.norm(direction)
+    estimate = SHOULDER + [3.0, -2.0, 1.0]
+    options = {"damping": 0.5, "shoulder_estimate": estimate}
+    batch = point(forward, jacobian, MID, target, joint_limits=LIMITS, **options)
+    controller = ReachController(forward, jacobian, LIMITS, pointing=True, **options)
+    controller.set_target(target)
+    ticks = run(controller, MID)
+    np.testing.assert_array_equal(np.array([t.command for t in ticks]), batch.path)
+    assert batch.stop_reason == "aligned" and controller.state == ReachState.POINTING
+
+
 def test_bad_input_is_rejected_or_held():
     controller = ReachController(forward, jacobian, LIMITS)
     with pytest.raises(ValueError, match="NaN or inf"):

@@ -53,13 +53,21 @@ def test_visual_feedback_beats_the_blind_reach(setup):
 
 def test_pointing_ends_near_the_shoulder_target_line(setup):
     _, model, arm, rig, *_ = setup
-    far = reaching.pointing_targets(arm, rig, 5, np.random.default_rng(2))
+    far = reaching.pointing_targets(arm, rig, 20, np.random.default_rng(2))
     shoulder = arm.shoulder_mm()
     assert np.all(np.linalg.norm(far - shoulder, axis=1) >= 400.0)
+    # the robot's own estimate of its shoulder, from f~ alone, lies near the true one
+    assert np.linalg.norm(reaching.shoulder_estimate(model.net) - shoulder) < 15.0
+    aimed, plain = [], []
     for target in far:
         result = reaching.point_at(model.net, arm, target)
         assert result.truncated.any() and not result.converged
-        assert reaching.pointing_angle_deg(arm, result.theta, target) < 3.0
+        assert result.stop_reason == "aligned"
+        aimed.append(reaching.pointing_angle_deg(arm, result.theta, target))
+        unaimed = reaching.point_at(model.net, arm, target, aim=False)
+        plain.append(reaching.pointing_angle_deg(arm, unaimed.theta, target))
+    assert max(aimed) < 3.0
+    assert np.mean(aimed) < np.mean(plain)  # Eq. 5.9's fixed point lies off the line where J~ is off
 
 
 def test_path_curvature():
@@ -87,9 +95,11 @@ def test_issue_6_numbers_on_rendered_babbling(tmp_path):
     assert m["blind_mean_error_mm"] <= 5.0
     assert m["fJ_step2_mean_error_mm"] <= 0.3
     assert m["feedback_640_mean_error_mm"] <= 1.0
-    # The issue asks for all 20 within 3 deg: 20/20 on some babbling runs, 18/20 on this one (the misses end
-    # 3-4 deg off: J~'s direction error at stretched-arm postures); so the issue stays open on this point.
-    assert m["tests"]["pointing"]["blind"]["fraction_within_3deg"] >= 0.9
+    # The issue asks for all 20 within 3 deg. Eq. 5.9 alone left 18/20 here (3-4 deg misses: J~'s direction
+    # error at stretched-arm postures); aimed at the shoulder f~ implies, all end within 3 deg.
+    assert m["tests"]["pointing"]["blind"]["fraction_within_3deg"] == 1.0
+    assert m["tests"]["pointing"]["feedback"]["fraction_within_3deg"] == 1.0
+    assert m["tests"]["pointing"]["shoulder_estimate_error_mm"] < 15.0
     assert m["reachability_accuracy"] >= 0.9
     assert m["neck_blind_mean_error_mm"] <= 20.0
     assert m["neck_feedback_curvature"] > 0.0

@@ -4,6 +4,7 @@ add_library(nico_control STATIC
   itga.cpp
   pointing.cpp
   reach_controller.cpp
+  shoulder_aim.cpp
   pseudo_inverse.cpp)
 add_library(nico::control ALIAS nico_control)
 target_include_directories(nico_control PUBLIC ${PROJECT_SOURCE_DIR}/cpp)

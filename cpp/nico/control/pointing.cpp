@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "nico/control/pseudo_inverse.hpp"
+#include "nico/control/shoulder_aim.hpp"
 
 namespace nico::control {
 
@@ -37,12 +38,19 @@ std::vector<Eigen::Index> kept_columns(const TruncationOptions& truncation, Eige
     if (c < 0 || c >= d) throw std::invalid_argument("point: an elbow column index is out of range");
   }
   if (kept.empty()) throw std::invalid_argument("point: no joint is left once the elbow columns are dropped");
+  if (truncation.shoulder_estimate) {
+    if (!truncation.shoulder_estimate->allFinite())
+      throw std::invalid_argument("point: shoulder_estimate must be finite");
+    if (!(truncation.aim_tolerance >= 0.0) || truncation.replan_steps < 1 || !(truncation.replan_mm >= 0.0) ||
+        !(truncation.replan_grid_deg > 0.0))
+      throw std::invalid_argument("point: aim_tolerance, replan_mm must be >= 0, replan_steps, replan_grid_deg > 0");
+  }
   return kept;
 }
 
-ItgaStep point_step(const JacobianFn& jacobian, const Eigen::VectorXd& theta, const Eigen::Vector3d& x,
-                    const Eigen::Vector3d& target, const ItgaOptions& reach, const TruncationOptions& truncation,
-                    const std::vector<Eigen::Index>& kept, PointingState& state) {
+ItgaStep point_step(const ForwardFn& forward, const JacobianFn& jacobian, const Eigen::VectorXd& theta,
+                    const Eigen::Vector3d& x, const Eigen::Vector3d& target, const ItgaOptions& reach,
+                    const TruncationOptions& truncation, const std::vector<Eigen::Index>& kept, PointingState& state) {
   ItgaStep step;
   Eigen::Vector3d dx;
   step.alpha = detail::step_towards(target, x, reach.step_size, dx);
@@ -57,6 +65,7 @@ ItgaStep point_step(const JacobianFn& jacobian, const Eigen::VectorXd& theta, co
     step.theta = detail::reach_update(J, theta, dx, reach);
     return step;
   }
+  if (truncation.shoulder_estimate) return aim_step(forward, J, theta, x, target, reach, truncation, kept, state, step);
   step.theta = theta;
   Eigen::MatrixXd Jp(3, static_cast<Eigen::Index>(kept.size()));
   for (std::size_t k = 0; k < kept.size(); ++k) Jp.col(static_cast<Eigen::Index>(k)) = J.col(kept[k]);
@@ -92,7 +101,7 @@ ReachResult point(const ForwardFn& forward, const JacobianFn& jacobian, const Ei
   bool seen = false;
   PointingState state;
   for (int i = 1; i <= options.max_steps; ++i) {
-    const ItgaStep step = point_step(jacobian, r.theta, x, target, reach, options, kept, state);
+    const ItgaStep step = point_step(forward, jacobian, r.theta, x, target, reach, options, kept, state);
     if (!step.stop.empty()) {
       r.stop_reason = step.stop;
       break;

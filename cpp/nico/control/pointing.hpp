@@ -3,6 +3,7 @@
 /// singularity.
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "nico/control/itga.hpp"
@@ -24,12 +25,28 @@ struct TruncationOptions {
   /// pass the threshold). 0 steps: κ alone, as in the thesis.
   int stall_steps = 0;
   double stall_mm = 1.0;
+  /// Beyond §5.2: the shoulder centre as the robot estimates it (mm, the model's frame; nico's
+  /// reaching.shoulder_estimate finds it from f̃). Set, the truncated phase steps the hand towards its own place on
+  /// the shoulder–target line, a = s + ‖x̃ − s‖ (xt − s)/‖xt − s‖, instead of towards the target (shoulder_aim.hpp):
+  /// its fixed point is x̃ on that line, whatever the direction error of J̃'s columns, where J̃'#(xt − x̃) = 0 ends
+  /// up off it. Stops "aligned" once ‖a − x̃‖ ≤ aim_tolerance, or once ‖a − x̃‖ ≤ replan_mm stops shrinking.
+  std::optional<Eigen::Vector3d> shoulder_estimate;
+  double aim_tolerance = 0.05;  ///< mm
+  /// With shoulder_estimate: when ‖a − x̃‖ is still above replan_mm but shrank by less than a tenth over the last
+  /// replan_steps steps (a joint limit holds the arm in a local minimum, e.g. past the shoulder roll's gimbal), the
+  /// kept joints go, once, to the posture of a replan_grid_deg grid over their ranges whose f̃ lies nearest the line.
+  int replan_steps = 5;
+  double replan_mm = 3.0;
+  double replan_grid_deg = 2.0;
 };
 
 /// What pointing carries from step to step: the latch and the recent distances to the target (mm).
 struct PointingState {
   bool truncated = false;
   std::vector<double> distances;
+  std::vector<double> aim_distances;    ///< ‖a − x̃‖ of the recent truncated steps (with a shoulder estimate)
+  std::optional<Eigen::VectorXd> goal;  ///< the replanned posture the kept joints are moving to
+  bool replanned = false;
 };
 
 /// Parameters of one pointing movement.
@@ -57,9 +74,10 @@ std::vector<Eigen::Index> kept_columns(const TruncationOptions& truncation, Eige
 /// not latched) the reaching update of `reach` (its step size, damping, limits, null space); above it
 /// Δθ' = J'#Δx on the `kept` columns (damped with reach.damping; (J'ᵀJ')⁻¹J'ᵀΔx when 0), or stop
 /// "aligned"/"singular" without moving. `state` (the latch, the stall window) is carried from step to step.
-ItgaStep point_step(const JacobianFn& jacobian, const Eigen::VectorXd& theta, const Eigen::Vector3d& x,
-                    const Eigen::Vector3d& target, const ItgaOptions& reach, const TruncationOptions& truncation,
-                    const std::vector<Eigen::Index>& kept, PointingState& state);
+/// With truncation.shoulder_estimate the truncated step is aim_step's (shoulder_aim.hpp), which needs f̃.
+ItgaStep point_step(const ForwardFn& forward, const JacobianFn& jacobian, const Eigen::VectorXd& theta,
+                    const Eigen::Vector3d& x, const Eigen::Vector3d& target, const ItgaOptions& reach,
+                    const TruncationOptions& truncation, const std::vector<Eigen::Index>& kept, PointingState& state);
 
 /// The angle in degrees between the arm line (shoulder → hand) and the shoulder → target line; throws
 /// std::invalid_argument on non-finite points or when hand or target coincides with the shoulder.

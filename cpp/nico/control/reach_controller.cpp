@@ -111,9 +111,9 @@ ReachTick ReachController::tick(const Eigen::VectorXd& theta_deg,
     const bool seen = perceived_hand && perceived_hand->allFinite();
     const Eigen::Vector3d x = seen ? *perceived_hand : predict(forward_, theta_deg);
     const ItgaOptions& o = options_.itga;
-    const ItgaStep step =
-        options_.pointing ? point_step(jacobian_, theta_deg, x, *target_, o, *options_.pointing, kept_, pointing_state_)
-                          : itga_step(jacobian_, theta_deg, x, *target_, o);
+    const ItgaStep step = options_.pointing ? point_step(forward_, jacobian_, theta_deg, x, *target_, o,
+                                                         *options_.pointing, kept_, pointing_state_)
+                                            : itga_step(jacobian_, theta_deg, x, *target_, o);
     last_.condition_number = step.condition_number;
     if (step.stop == "aligned") {  // pointing along the shoulder–target line: done, without a step
       finish(ReachState::kPointing);

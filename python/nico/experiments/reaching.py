@@ -34,6 +34,7 @@ def run(ctx: Context) -> Outcome:
     t = m["tests"]
     blind = t[f"f~J~_step{config.step_size:g}"]
     pointing = t["pointing"]["blind"]
+    unaimed = t["pointing"]["blind_unaimed"]
     babbling = f"{len(base)} samples, {base.config['perception']} perception at {base.config['width']} px"
     rows = [
         Row(
@@ -93,15 +94,11 @@ def run(ctx: Context) -> Outcome:
             "pointing: share of targets ending within 3° of the shoulder-target line",
             pointing["fraction_within_3deg"],
             "ends on the shoulder-target line",
-            pointing["fraction_within_3deg"] >= 0.9,
+            pointing["fraction_within_3deg"] == 1.0,
             f"blind, {config.pointing_targets} targets 400–700 mm away, mean {pointing['mean_deg']:.1f}°, "
-            f"max {pointing['max_deg']:.1f}°"
-            + (
-                "; the misses end 3–4° off: J~'s direction error at stretched-arm postures, at the edge "
-                "of the babbled ones"
-                if pointing["max_deg"] > 3
-                else ""
-            ),
+            f"max {pointing['max_deg']:.1f}°; the shoulder steps aim at the line from the shoulder as f~ "
+            "places it (beyond Eq. 5.9, whose fixed point J~'s direction error near the stretched arm tilts: "
+            f"{unaimed['fraction_within_3deg']:.0%} within 3°, max {unaimed['max_deg']:.1f}°)",
         ),
         Row(
             "§5.2",

@@ -9,11 +9,32 @@
 
 #include "arm.hpp"
 #include "nico/control/pointing.hpp"
+#include "nico/control/shoulder_aim.hpp"
 
 namespace nico::control {
 namespace {
 
 using test::Arm;
+
+/// J with every column turned by `deg` about a fixed axis: the direction error of a learned J̃.
+JacobianFn skewed_jacobian(const Arm& arm, double deg) {
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(deg * test::kDeg, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  return [&arm, R](const Eigen::VectorXd& q) { return Eigen::MatrixXd(R * arm.jacobian(q)); };
+}
+
+/// Out-of-reach targets along straight-arm directions, 350-700 mm from the shoulder.
+std::vector<Eigen::Vector3d> far_targets(const Arm& arm, int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<Eigen::Vector3d> t;
+  for (int k = 0; k < n; ++k) {
+    const Eigen::VectorXd q =
+        test::random_posture(rng, Eigen::Vector4d(-10, 10, -30, 0), Eigen::Vector4d(90, 70, 30, 0));
+    const double range = std::uniform_real_distribution<double>(350.0, 700.0)(rng);
+    t.push_back(arm.shoulder + range * (arm.forward(q) - arm.shoulder).normalized());
+  }
+  return t;
+}
 
 TEST(PointingAngle, FromThreePoints) {
   const Eigen::Vector3d s(1, 2, 3);
@@ -81,6 +102,90 @@ TEST(Point, ReachableTargetsAreReachedAsByItga) {
   EXPECT_LT(r.distance, 1.0);
 }
 
+TEST(AimOnLine, IsTheHandsPlaceOnTheShoulderTargetRay) {
+  const Eigen::Vector3d s(1, 2, 3);
+  const Eigen::Vector3d a = aim_on_line(s, s + Eigen::Vector3d(0, 5, 0), s + Eigen::Vector3d(30, 0, 40));
+  EXPECT_TRUE(a.isApprox(s + Eigen::Vector3d(3, 0, 4)));
+  EXPECT_THROW(aim_on_line(s, s + Eigen::Vector3d(1, 0, 0), s), std::invalid_argument);
+}
+
+TEST(Point, AimingAtTheShoulderTargetLineRemovesTheJacobiansDirectionError) {
+  const Arm arm;
+  PointOptions o;
+  o.limits = Arm::limits();
+  o.damping = 0.5;
+  const JacobianFn skewed = skewed_jacobian(arm, 8.0);
+  double worst_plain = 0.0, worst_aimed = 0.0;
+  for (const Eigen::Vector3d& t : far_targets(arm, 10, 5)) {
+    o.shoulder_estimate.reset();
+    const ReachResult plain = point(arm.f(), skewed, Arm::mid(), t, o);
+    worst_plain = std::max(worst_plain, pointing_angle_deg(arm.shoulder, arm.forward(plain.theta), t));
+    o.shoulder_estimate = arm.shoulder;
+    const ReachResult aimed = point(arm.f(), skewed, Arm::mid(), t, o);
+    EXPECT_EQ(aimed.stop_reason, "aligned");
+    EXPECT_TRUE(aimed.truncated.back());
+    worst_aimed = std::max(worst_aimed, pointing_angle_deg(arm.shoulder, arm.forward(aimed.theta), t));
+  }
+  EXPECT_GT(worst_plain, 1.0);  // J~'#(xt - x~) = 0 lies off the line
+  EXPECT_LT(worst_aimed, 0.05);
+}
+
+TEST(Point, AShoulderEstimateOffAlongTheArmLineBarelyMatters) {
+  const Arm arm;
+  PointOptions o;
+  o.limits = Arm::limits();
+  o.damping = 0.5;
+  for (const Eigen::Vector3d& t : far_targets(arm, 5, 9)) {
+    o.shoulder_estimate = arm.shoulder + 10.0 * (t - arm.shoulder).normalized();
+    const ReachResult r = point(arm.f(), arm.J(), Arm::mid(), t, o);
+    EXPECT_LT(pointing_angle_deg(arm.shoulder, arm.forward(r.theta), t), 0.1);
+  }
+}
+
+TEST(BestAlignedPosture, FindsTheGridPostureOnTheLine) {
+  const Arm arm;
+  const Eigen::Vector4d goal(50, 40, 0, 0);
+  const Eigen::Vector3d t = arm.shoulder + 600.0 * (arm.forward(goal) - arm.shoulder).normalized();
+  const Eigen::VectorXd start = Eigen::Vector4d(-40, -10, 0, 0);
+  const auto q = best_aligned_posture(arm.f(), start, t, arm.shoulder, {0, 1}, Arm::limits(), 2.0);
+  ASSERT_TRUE(q.has_value());
+  EXPECT_LT(pointing_angle_deg(arm.shoulder, arm.forward(*q), t), 1e-9);  // 50 and 40 lie on the 2-degree grid
+  EXPECT_EQ((*q)(2), 0.0);                                                // the other joints stay
+  EXPECT_FALSE(best_aligned_posture(arm.f(), start, t, arm.shoulder, {0, 1}, JointLimits{}, 2.0).has_value());
+  EXPECT_FALSE(best_aligned_posture(arm.f(), *q, t, arm.shoulder, {0, 1}, Arm::limits(), 2.0).has_value());
+}
+
+TEST(Point, AnAimedMovementStuckAtAJointLimitIsReplannedOnce) {
+  const Arm arm;
+  PointOptions o;
+  o.limits = Arm::limits();
+  o.limits.upper(1) = 10.0;  // the abduction stops early, so the shoulder phase pins it against the limit
+  o.damping = 0.5;
+  o.shoulder_estimate = arm.shoulder;
+  const Eigen::Vector3d t =
+      arm.shoulder + 600.0 * (arm.forward(Eigen::Vector4d(-50, 5, 0, 0)) - arm.shoulder).normalized();
+  const Eigen::VectorXd start = Eigen::Vector4d(100, 10, 0, 0);
+  PointingState state;
+  state.truncated = true;
+  ItgaOptions reach;
+  reach.step_size = o.step_size;
+  reach.damping = o.damping;
+  reach.limits = o.limits;
+  const std::vector<Eigen::Index> kept = kept_columns(o, 4);
+  Eigen::VectorXd q = start;
+  std::string stop;
+  for (int i = 0; i < 400 && stop.empty(); ++i) {
+    const ItgaStep step = point_step(arm.f(), arm.J(), q, arm.forward(q), t, reach, o, kept, state);
+    stop = step.stop;
+    q = step.theta;
+    EXPECT_TRUE((q.array() <= o.limits.upper.array()).all() && (q.array() >= o.limits.lower.array()).all());
+  }
+  EXPECT_TRUE(state.replanned);
+  EXPECT_EQ(stop, "aligned");
+  EXPECT_LT(pointing_angle_deg(arm.shoulder, arm.forward(q), t), 0.05);
+  EXPECT_FALSE(state.goal.has_value());
+}
+
 TEST(Point, RejectsBadInput) {
   const Arm arm;
   PointOptions o;
@@ -91,6 +196,12 @@ TEST(Point, RejectsBadInput) {
   EXPECT_THROW(point(arm.f(), arm.J(), Arm::mid(), Eigen::Vector3d(NAN, 0, 0)), std::invalid_argument);
   o = PointOptions{};
   o.stall_steps = -1;
+  EXPECT_THROW(point(arm.f(), arm.J(), Arm::mid(), Eigen::Vector3d(0, 0, 0), o), std::invalid_argument);
+  o = PointOptions{};
+  o.shoulder_estimate = Eigen::Vector3d(NAN, 0, 0);
+  EXPECT_THROW(point(arm.f(), arm.J(), Arm::mid(), Eigen::Vector3d(0, 0, 0), o), std::invalid_argument);
+  o.shoulder_estimate = Eigen::Vector3d(0, 0, 0);
+  o.replan_grid_deg = 0.0;
   EXPECT_THROW(point(arm.f(), arm.J(), Arm::mid(), Eigen::Vector3d(0, 0, 0), o), std::invalid_argument);
 }
 

@@ -220,6 +220,31 @@ TEST(ReachController, PointingFollowsThePointPath) {
   EXPECT_EQ(ticks.back().state, ReachState::kConverged);
 }
 
+TEST(ReachController, AimedPointingFollowsThePointPath) {
+  const Arm arm;
+  PointOptions p;
+  p.limits = Arm::limits();
+  p.damping = 0.5;
+  p.shoulder_estimate = arm.shoulder + Eigen::Vector3d(2, -1, 3);
+  ReachControllerOptions o = with_limits();
+  o.itga.damping = 0.5;
+  o.pointing = TruncationOptions{};
+  o.pointing->shoulder_estimate = p.shoulder_estimate;
+  std::mt19937 rng(31);
+  for (int k = 0; k < 5; ++k) {
+    const Eigen::VectorXd q =
+        test::random_posture(rng, Eigen::Vector4d(-10, 10, -30, 0), Eigen::Vector4d(90, 70, 30, 0));
+    const Eigen::Vector3d t = arm.shoulder + 500.0 * (arm.forward(q) - arm.shoulder).normalized();
+    const ReachResult r = point(arm.f(), arm.J(), Arm::mid(), t, p);
+    ASSERT_EQ(r.stop_reason, "aligned");
+    ReachController c(arm.f(), arm.J(), 4, o);
+    c.set_target(t);
+    const auto ticks = run(c, Arm::mid());
+    expect_same_path(ticks, r);
+    EXPECT_EQ(c.state(), ReachState::kPointing);
+  }
+}
+
 TEST(ReachController, RejectsBadSettings) {
   const Arm arm;
   ReachControllerOptions o;
