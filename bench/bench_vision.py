@@ -276,7 +276,7 @@ def main() -> None:
             f"  {key:<10} {s['mean_mm']:6.2f} {s['rmse_mm']:6.2f} {s['p95_mm']:6.2f} {s['max_mm']:6.2f}"
             f"   {s['mean_bound_mm']:8.2f}   {s['within_bound']:10.3f}    {sx}"
         )
-    print("\nrendered images through the pipeline [mm] (sub-pixel blob centroids)")
+    print("\nrendered images through the pipeline [mm] (outlines fitted to the blobs' sub-pixel edges)")
     for key, entry in result["image_error"].items():
         for name in ("integer_part", "bilinear"):
             s = entry[name]

@@ -217,7 +217,9 @@ def ball_pipeline(
     correct_whole_frame: bool = False,
     min_area_fraction: float = 0.0,
 ) -> StereoPipeline:
-    """A pipeline for the phi 19.05 mm balls (centroids corrected for the sphere's perspective).
+    """A pipeline for the phi 19.05 mm balls: each ball's image is located by fitting the sphere's predicted
+    outline (perspective included) to the blob's edge, so a rim hidden by the hand does not pull it away as it
+    does the blob centroid (the fallback where the fit fails).
 
     ``min_area_fraction`` > 0 reports a ball partly hidden (e.g. behind the hand) when its blob covers less
     than that fraction of a whole ball's image: its centroid would be biased.

@@ -85,22 +85,27 @@ def triangulation_errors(world, renderer, rig, count, width, height):
     return np.array(errors), np.array(bounds), invisible
 
 
-def check_within_bound(world, renderer, rig, count, width, height, min_fraction=1.0, max_ratio=1.0):
-    """Every view is seen; at least min_fraction of the errors lie within bound_mm, all within max_ratio x."""
+def check_within_bound(world, renderer, rig, count, width, height):
+    """Every view is seen and every error lies within bound_mm."""
     errors, bounds, invisible = triangulation_errors(world, renderer, rig, count, width, height)
     assert not invisible, invisible
     assert len(errors) == count
     ratio = errors / bounds
-    assert np.mean(ratio <= 1.0) >= min_fraction, f"{np.sum(ratio > 1.0)} of {count} beyond the bound"
-    assert ratio.max() <= max_ratio, f"max error / bound {ratio.max():.2f}"
+    assert np.all(ratio <= 1.0), f"{np.sum(ratio > 1.0)} of {count} beyond the bound, max {ratio.max():.2f}x"
     return errors, bounds
 
 
-# At 640x480 the rendered ball's blob centroid carries a small systematic offset (about -0.4 px in v in both
-# cameras and -0.3 px in u in the right one, twice the 320x240 values, i.e. a fixed angle: shading and
-# edge pixels of the rendered ball), so a few close balls exceed the +-0.5 px quantisation box: 2 of 100
-# postures (seed 11) reach 1.2x the bound. 320x240: all 100 within, max 0.63x.
-FRACTION_640, RATIO_640 = 0.95, 1.5
+# The views admit a ball up to 7% hidden (OCCLUSION_AREA_FRACTION): the hand box cuts into the ball, and
+# from many postures the hand or forearm hides a rim of it. The blob centroid moves away from the hidden
+# part: at 640x480 it lay (+0.04, -0.40) px from the ellipse centre on average in the left view and
+# (-0.28, -0.45) px in the right one, up to 1.6 px, and 2 of 100 postures (seed 11) reached 1.2x the bound;
+# with the arm's geoms hidden from the renderer the same postures gave (+0.08, -0.18) and (+0.02, -0.15) px,
+# all within 0.33x. That remainder is the lower (darker) rim, whose edge pixels blended with a bright
+# background fail the saturation threshold sooner. So ball_pipeline fits the predicted outline to the blob's
+# edge, leaving out the points inside it (the occluder's edge), with each edge point placed by the local
+# coverage across it (StereoPipelineConfig.fit_outline, BlobParams.keep_edge): all 100 within the bound at
+# both resolutions, max 0.52x at 640x480 and 0.39x at 320x240 (centroids: 1.20x and 0.63x), mean offsets
+# under 0.06 px.
 
 
 def test_ball_within_the_quantisation_bound_at_320x240(world, renderer):
@@ -152,9 +157,9 @@ def test_out_of_view_ball_is_not_visible(world, renderer):
 @pytest.mark.slow
 @pytest.mark.parametrize("width,height", [(320, 240), (640, 480)])
 def test_ball_within_bound_over_100_postures(world, renderer, width, height):
+    """Issue 5's criterion: every one of 100 random postures within the bound, at both resolutions."""
     rig = vision.peripheral_rig_from_model(width, height)
-    loose = (FRACTION_640, RATIO_640) if width == 640 else (1.0, 1.0)
-    errors, bounds = check_within_bound(world, renderer, rig, 100, width, height, *loose)
+    errors, bounds = check_within_bound(world, renderer, rig, 100, width, height)
     print(
         f"{width}x{height}: error mean {errors.mean():.3f} p95 {np.percentile(errors, 95):.3f} max "
         f"{errors.max():.3f} mm; bound mean {bounds.mean():.3f} min {bounds.min():.3f} "

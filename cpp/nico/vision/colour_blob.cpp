@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "nico/vision/error.hpp"
 #include "nico/vision/undistort_lut.hpp"
@@ -82,6 +83,85 @@ cv::Rect clip(const cv::Rect& r, int W, int H) { return r & cv::Rect(0, 0, W, H)
 
 }  // namespace
 
+namespace {
+
+/// Sums of a CV_8UC3 image's pixels and their count over the pixels of a mask, as integral images.
+struct MaskedSums {
+  MaskedSums(const cv::Mat& colour, const cv::Mat& mask) {
+    cv::Mat masked(colour.size(), CV_8UC3, cv::Scalar::all(0)), ones;
+    colour.copyTo(masked, mask);
+    cv::integral(masked, sum, CV_32S);
+    cv::threshold(mask, ones, 0, 1, cv::THRESH_BINARY);
+    cv::integral(ones, count, CV_32S);
+  }
+  /// Mean colour over the window [x0, x1) x [y0, y1); the count in n.
+  Eigen::Vector3d mean(int x0, int y0, int x1, int y1, int& n) const {
+    n = count.at<int>(y1, x1) - count.at<int>(y0, x1) - count.at<int>(y1, x0) + count.at<int>(y0, x0);
+    if (n == 0) return Eigen::Vector3d::Zero();
+    const auto at = [&](int y, int x) {
+      const cv::Vec3i v = sum.at<cv::Vec3i>(y, x);
+      return Eigen::Vector3d(v[0], v[1], v[2]);
+    };
+    return (at(y1, x1) - at(y0, x1) - at(y1, x0) + at(y0, x0)) / n;
+  }
+  cv::Mat sum, count;
+};
+
+}  // namespace
+
+void append_blob_edge(const cv::Mat& mask, const cv::Mat& colour, const Eigen::Vector2f& offset,
+                      std::vector<Eigen::Vector2f>& out) {
+  const int W = mask.cols, H = mask.rows;
+  const auto inside = [&](int x, int y) { return x >= 0 && y >= 0 && x < W && y < H && mask.at<uchar>(y, x) != 0; };
+  const bool subpixel = !colour.empty() && colour.type() == CV_8UC3 && colour.size() == mask.size();
+  // Interior (blob eroded by 2) and surroundings (outside the blob dilated by 2): pure colours.
+  constexpr int kBand = 2, kWindow = 4;  // half-widths [px]
+  cv::Mat inner, outer;
+  std::optional<MaskedSums> fg, bg;
+  if (subpixel) {
+    const cv::Mat k = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * kBand + 1, 2 * kBand + 1));
+    cv::erode(mask, inner, k);
+    cv::dilate(mask, outer, k);
+    cv::bitwise_not(outer, outer);
+    fg.emplace(colour, inner);
+    bg.emplace(colour, outer);
+  }
+  // Coverage of pixel (x, y) by the blob's colour, or nullopt where the local colours do not tell.
+  const auto coverage = [&](int x, int y) -> std::optional<double> {
+    if (x < 0 || y < 0 || x >= W || y >= H) return std::nullopt;
+    const int x0 = std::max(0, x - kWindow), y0 = std::max(0, y - kWindow);
+    const int x1 = std::min(W, x + kWindow + 1), y1 = std::min(H, y + kWindow + 1);
+    int nf = 0, nb = 0;
+    const Eigen::Vector3d F = fg->mean(x0, y0, x1, y1, nf), B = bg->mean(x0, y0, x1, y1, nb);
+    const Eigen::Vector3d d = F - B;
+    if (nf == 0 || nb == 0 || d.squaredNorm() < 400.0) return std::nullopt;
+    const cv::Vec3b c = colour.at<cv::Vec3b>(y, x);
+    const double a = (Eigen::Vector3d(c[0], c[1], c[2]) - B).dot(d) / d.squaredNorm();
+    return std::clamp(a, 0.0, 1.0);
+  };
+  // Edge across the side between blob pixel p and outside pixel p + s: the coverage summed over
+  // p - s .. p + 2s is the edge's distance from the start of that run (an edge blurred over <= 2 px).
+  const auto shift = [&](int x, int y, int dx, int dy) -> float {
+    if (!subpixel) return 0.0f;
+    const auto a = coverage(x, y), b = coverage(x + dx, y + dy);
+    if (!a || !b) return 0.0f;
+    const double before = coverage(x - dx, y - dy).value_or(inside(x - dx, y - dy) ? 1.0 : 0.0);
+    const double after = coverage(x + 2 * dx, y + 2 * dy).value_or(inside(x + 2 * dx, y + 2 * dy) ? 1.0 : 0.0);
+    return static_cast<float>(std::clamp(before + *a + *b + after - 2.0, -1.0, 1.0));
+  };
+  for (int y = 0; y < H; ++y) {
+    const uchar* m = mask.ptr<uchar>(y);
+    for (int x = 0; x < W; ++x) {
+      if (m[x] == 0) continue;
+      const float u = offset.x() + x, v = offset.y() + y;
+      if (!inside(x - 1, y)) out.emplace_back(u - 0.5f - shift(x, y, -1, 0), v);
+      if (!inside(x + 1, y)) out.emplace_back(u + 0.5f + shift(x, y, 1, 0), v);
+      if (!inside(x, y - 1)) out.emplace_back(u, v - 0.5f - shift(x, y, 0, -1));
+      if (!inside(x, y + 1)) out.emplace_back(u, v + 0.5f + shift(x, y, 0, 1));
+    }
+  }
+}
+
 const char* to_string(BlobStatus status) {
   switch (status) {
     case BlobStatus::kVisible:
@@ -130,7 +210,7 @@ std::vector<Blob> detect_impl(const Source& src, const std::vector<ObjectColour>
   const int W = src.width, H = src.height;
   const int cvt = params.order == ChannelOrder::kRgb ? cv::COLOR_RGB2HSV : cv::COLOR_BGR2HSV;
   std::vector<Blob> out(which.size());
-  cv::Mat coarse, coarse_hsv, mask, scratch, labels, stats, centroids, roi_img, roi_hsv;
+  cv::Mat coarse, coarse_hsv, mask, scratch, labels, stats, centroids, roi_img, roi_hsv, edge_img;
   src.sampled(step, coarse);
   cv::cvtColor(coarse, coarse_hsv, cvt);
   for (std::size_t k = 0; k < which.size(); ++k) {
@@ -170,6 +250,17 @@ std::vector<Blob> detect_impl(const Source& src, const std::vector<ObjectColour>
     blob.bbox = cv::Rect(roi.x + stats.at<int>(label, cv::CC_STAT_LEFT), roi.y + stats.at<int>(label, cv::CC_STAT_TOP),
                          stats.at<int>(label, cv::CC_STAT_WIDTH), stats.at<int>(label, cv::CC_STAT_HEIGHT));
     blob.centroid_px = Eigen::Vector2d(roi.x + centroids.at<double>(label, 0), roi.y + centroids.at<double>(label, 1));
+    if (params.keep_edge) {
+      // The blob's mask and corrected colours over its bounding box and a margin (which may reach past the ROI).
+      const int m = kEdgeMarginPx;
+      const cv::Rect around =
+          clip(cv::Rect(blob.bbox.x - m, blob.bbox.y - m, blob.bbox.width + 2 * m, blob.bbox.height + 2 * m), W, H);
+      cv::Mat edge_mask(around.size(), CV_8UC1, cv::Scalar(0));
+      const cv::Rect shared = around & roi;
+      cv::Mat(labels(shared - roi.tl()) == label).copyTo(edge_mask(shared - around.tl()));
+      src.region(around, edge_img);
+      append_blob_edge(edge_mask, edge_img, Eigen::Vector2f(around.x, around.y), blob.edge_px);
+    }
     bool cut = blob.bbox.x == 0 || blob.bbox.y == 0 || blob.bbox.x + blob.bbox.width == W ||
                blob.bbox.y + blob.bbox.height == H;
     if (!cut && src.edge != nullptr) {

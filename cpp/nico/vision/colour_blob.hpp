@@ -8,6 +8,14 @@
 /// interior ROI side. The result is the same as a full-frame search for any blob that contains a
 /// coarse sample — guaranteed for blobs at least step*sqrt(2) px across; smaller ones may be
 /// reported kAbsent instead of kTooSmall.
+///
+/// Optionally (BlobParams::keep_edge) a blob also carries its edge: one point per side shared by a blob
+/// pixel and a 4-neighbour outside the blob (its crack edge), moved along that row or column to where the
+/// ball's coverage of the pixels across the edge puts it. Coverage: each pixel's colour as a mix of the mean
+/// colour of the blob's interior and of its surroundings nearby (local alpha matting), so the edge does not
+/// move with the colour behind the ball or with the shading of its rim, as the thresholded blob's does.
+/// Fitting a known outline to these points (sphere_projection.hpp) is also robust to parts of the blob
+/// being hidden, which bias the centroid.
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
@@ -33,6 +41,8 @@ struct Blob {
   int area_px = 0;
   /// Bounding box of the blob in image pixels.
   cv::Rect bbox;
+  /// Sub-pixel edge points of the blob (outline and holes; above), with BlobParams::keep_edge; otherwise empty.
+  std::vector<Eigen::Vector2f> edge_px;
   bool visible() const { return status == BlobStatus::kVisible; }
 };
 
@@ -45,7 +55,17 @@ struct BlobParams {
   /// Report blobs touching the frame border (or invalid corrected pixels) as kCut.
   bool reject_cut = true;
   ChannelOrder order = ChannelOrder::kRgb;
+  /// Fill Blob::edge_px (a pass over the blob's bounding box and a margin, and their corrected colours).
+  bool keep_edge = false;
 };
+
+/// Appends the sub-pixel edge points (above) of the blob mask (CV_8UC1, non-zero = blob) to out, shifted by
+/// `offset` (the mask's origin in image pixels). colour: the CV_8UC3 image under the mask; empty = the plain
+/// crack edge (side midpoints). The mask should keep a margin of kEdgeMarginPx pixels around the blob.
+void append_blob_edge(const cv::Mat& mask, const cv::Mat& colour, const Eigen::Vector2f& offset,
+                      std::vector<Eigen::Vector2f>& out);
+/// Margin around a blob's bounding box that append_blob_edge looks into [px].
+inline constexpr int kEdgeMarginPx = 7;
 
 /// Finds the blobs of a fixed list of object colours.
 class BlobDetector {

@@ -2,6 +2,7 @@
 
 #include "nico/vision/stereo_pipeline.hpp"
 
+#include <algorithm>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -18,6 +19,7 @@ BlobParams checked(BlobParams p, const StereoPipelineConfig& c) {
   }
   if (!(c.min_area_fraction >= 0.0 && c.min_area_fraction < 1.0))
     throw VisionError("min_area_fraction must be in [0, 1)");
+  if (c.sphere_radius_mm > 0.0 && c.fit_outline) p.keep_edge = true;
   return p;
 }
 
@@ -49,6 +51,30 @@ std::string StereoPipeline::hidden_part(const Eigen::Vector3d& position_mm, cons
   return reason;
 }
 
+void StereoPipeline::fit_outlines(StereoObservation& obs, const Blob& left, const Blob& right) const {
+  const double R = config_.sphere_radius_mm;
+  // Per view: the image of the ball's centre from the fitted outline, or from the centroid where the fit fails.
+  const auto centre_px = [R](const CameraModel& camera, const Eigen::Vector3d& X, const Blob& blob,
+                             const Eigen::Vector2d& from_centroid) -> Eigen::Vector2d {
+    const auto projected = camera.project_ideal(X);
+    if (!projected) return from_centroid;
+    const OutlineFit fit = fit_sphere_outline(camera, X, R, blob.edge_px);
+    return fit.ok ? Eigen::Vector2d(*projected + fit.shift_px) : from_centroid;
+  };
+  for (int it = 0; it < 3; ++it) {
+    const Eigen::Vector3d X = obs.estimate.position_mm, Xr = rig_.to_right(X);
+    const Eigen::Vector2d l = centre_px(rig_.left(), X, left, obs.estimate.left_corrected_px);
+    const Eigen::Vector2d r = centre_px(rig_.right(), Xr, right, obs.estimate.right_corrected_px);
+    const double moved =
+        std::max((l - obs.estimate.left_corrected_px).norm(), (r - obs.estimate.right_corrected_px).norm());
+    const StereoEstimate next =
+        triangulate_pixels(rig_, l, r, PixelDomain::kCorrected, config_.method, config_.half_px);
+    if (!next.valid) return;
+    obs.estimate = next;
+    if (moved < 1e-3) return;
+  }
+}
+
 StereoObservation StereoPipeline::combine(const std::string& object, const Blob& left, const Blob& right) const {
   StereoObservation obs;
   obs.object = object;
@@ -75,6 +101,7 @@ StereoObservation StereoPipeline::combine(const std::string& object, const Blob&
       r = right.centroid_px - (*er - *pr);
       obs.estimate = triangulate_pixels(rig_, l, r, PixelDomain::kCorrected, config_.method, config_.half_px);
     }
+    if (obs.estimate.valid && config_.fit_outline) fit_outlines(obs, left, right);
   }
   if (!obs.estimate.valid) {
     obs.reason = obs.estimate.reason;
@@ -154,6 +181,13 @@ std::vector<Blob> reference_blobs(const CameraModel& cam, const std::vector<Obje
       blob.bbox =
           cv::Rect(stats.at<int>(best, 0), stats.at<int>(best, 1), stats.at<int>(best, 2), stats.at<int>(best, 3));
       blob.centroid_px = Eigen::Vector2d(centroids.at<double>(best, 0), centroids.at<double>(best, 1));
+      if (config.sphere_radius_mm > 0.0 && config.fit_outline) {
+        const int m = kEdgeMarginPx;
+        const cv::Rect around =
+            cv::Rect(blob.bbox.x - m, blob.bbox.y - m, blob.bbox.width + 2 * m, blob.bbox.height + 2 * m) &
+            cv::Rect(0, 0, raw.cols, raw.rows);
+        append_blob_edge(labels(around) == best, corrected(around), Eigen::Vector2f(around.x, around.y), blob.edge_px);
+      }
       const bool cut = cv::countNonZero((labels == best) & edge) > 0;
       blob.status = cut && config.blob.reject_cut            ? BlobStatus::kCut
                     : blob.area_px < config.blob.min_area_px ? BlobStatus::kTooSmall

@@ -1,6 +1,7 @@
 #pragma once
 /// One stereo pair in, eye-frame positions out: undistort (Eq. 4.1 lookup table) -> colour segmentation
-/// -> blob centroid -> triangulation, per object, or "not visible" and why.
+/// -> blob centroid (balls: outline fitted to the blob's edge) -> triangulation, per object, or "not
+/// visible" and why.
 
 #include <opencv2/core.hpp>
 #include <string>
@@ -29,6 +30,10 @@ struct StereoPipelineConfig {
   /// With sphere_radius_mm > 0: a ball whose blob covers less than this fraction of the area a whole ball
   /// at the triangulated position would is reported partly hidden (occluded), not visible. 0: off.
   double min_area_fraction = 0.0;
+  /// With sphere_radius_mm > 0: locate each ball's image by fitting its predicted outline to the blob's edge
+  /// (fit_sphere_outline), so a part hidden behind something in front (the hand) does not pull the estimate
+  /// away as it does the centroid; the centroid remains the fallback where the fit fails.
+  bool fit_outline = true;
 };
 
 /// One object's stereo observation.
@@ -71,6 +76,8 @@ class StereoPipeline {
  private:
   /// Why the ball at position_mm is partly hidden in either view ("" when neither blob is too small).
   std::string hidden_part(const Eigen::Vector3d& position_mm, const Blob& left, const Blob& right) const;
+  /// Re-triangulates a ball from the outlines fitted to both blobs' edges (obs.estimate is the start).
+  void fit_outlines(StereoObservation& obs, const Blob& left, const Blob& right) const;
 
   StereoRig rig_;
   StereoPipelineConfig config_;

@@ -132,6 +132,74 @@ TEST(vision_colour_blob, RoiSearchEqualsFullSearchAndWholeFrameCorrection) {
   EXPECT_EQ(a[2].status, BlobStatus::kAbsent);
 }
 
+TEST(vision_colour_blob, SubPixelEdgeOfABlob) {
+  // keep_edge: one point per blob-pixel side facing a non-blob 4-neighbour, moved along its row or column by
+  // the coverage across the edge, so it lies where the ball's rim is whatever the background; the thresholded
+  // blob's crack edge (append_blob_edge without colours) moves out on a dark background. The lazy
+  // (lookup-table) and whole-frame searches give the same points; none by default.
+  const CameraModel cam = CameraModel::nico_peripheral(640, 480);
+  const UndistortLut lut(cam);
+  BlobParams params;
+  params.keep_edge = true;
+  const BlobDetector plain(default_object_colours()), det(default_object_colours(), params);
+  const std::size_t ball = det.index_of("hand_ball");
+  const HsvRange range = det.objects()[ball].range;
+  const Eigen::Vector2d c(300.4, 200.6);
+  const double r = 20.0;
+  const auto radius = [&](const std::vector<Eigen::Vector2f>& points, double& rms, Eigen::Vector2d& mean) {
+    double sum = 0.0, sum2 = 0.0;
+    mean.setZero();
+    for (const auto& p : points) {
+      const double rho = (p.cast<double>() - c).norm();
+      sum += rho, sum2 += rho * rho;
+      mean += p.cast<double>() / points.size();
+    }
+    const double m = sum / points.size();
+    rms = std::sqrt(std::max(0.0, sum2 / points.size() - m * m));
+    return m;
+  };
+  double subpixel_radius[2], crack_radius[2];
+  for (const bool dark : {false, true}) {
+    cv::Mat ideal = background(640, 480);
+    if (dark) ideal /= 4;
+    draw_ball(ideal, c, r, rgb_of("green"));
+    const cv::Mat raw = distort_image(cam, ideal), corrected = lut.apply(raw);
+    const Blob a = det.detect(raw, lut, {ball}).front();
+    const Blob b = det.detect(corrected, lut.edge_mask(), {ball}).front();
+    ASSERT_TRUE(a.visible());
+    EXPECT_TRUE(plain.detect(raw, lut, {ball}).front().edge_px.empty());
+    ASSERT_EQ(a.edge_px.size(), b.edge_px.size());
+    for (std::size_t i = 0; i < a.edge_px.size(); ++i) EXPECT_EQ(a.edge_px[i], b.edge_px[i]);
+    // A digitised disc's crack edge is about 4/pi times its perimeter long.
+    EXPECT_NEAR(static_cast<double>(a.edge_px.size()), 8.0 * r, 0.1 * 8.0 * r);
+    for (const auto& p : a.edge_px) {
+      // On a row or a column through pixel centres, at most 1.5 px from a pixel centre across the edge.
+      const bool on_row = p.y() == std::round(p.y()), on_column = p.x() == std::round(p.x());
+      EXPECT_TRUE(on_row || on_column) << p.transpose();
+      EXPECT_LE(std::abs(on_row ? p.x() - std::round(p.x()) : p.y() - std::round(p.y())), 1.5f);
+    }
+    // The thresholded blob's plain crack edge, for comparison.
+    cv::Mat hsv, mask;
+    cv::cvtColor(corrected, hsv, cv::COLOR_RGB2HSV);
+    cv::inRange(hsv, cv::Scalar(range.h_lo, range.s_lo, range.v_lo), cv::Scalar(range.h_hi, range.s_hi, range.v_hi),
+                mask);
+    std::vector<Eigen::Vector2f> crack;
+    append_blob_edge(mask, cv::Mat(), Eigen::Vector2f::Zero(), crack);
+    ASSERT_EQ(crack.size(), a.edge_px.size());
+    double rms_subpixel = 0.0, rms_crack = 0.0;
+    Eigen::Vector2d mean_subpixel, mean_crack;
+    subpixel_radius[dark] = radius(a.edge_px, rms_subpixel, mean_subpixel);
+    crack_radius[dark] = radius(crack, rms_crack, mean_crack);
+    std::cout << "[ info ] edge of a drawn r = 20 px ball on a " << (dark ? "dark" : "bright")
+              << " background: sub-pixel radius " << subpixel_radius[dark] << " rms " << rms_subpixel
+              << " centre offset " << (mean_subpixel - c).norm() << " px; crack edge radius " << crack_radius[dark]
+              << " rms " << rms_crack << " centre offset " << (mean_crack - c).norm() << " px\n";
+    EXPECT_LT((mean_subpixel - c).norm(), 0.4);
+    EXPECT_LT(rms_subpixel, rms_crack);
+  }
+  EXPECT_LT(std::abs(subpixel_radius[1] - subpixel_radius[0]), 0.5 * std::abs(crack_radius[1] - crack_radius[0]));
+}
+
 TEST(vision_colour_blob, NotVisibleCases) {
   const CameraModel cam = CameraModel::nico_peripheral(320, 240);
   const UndistortLut lut(cam);

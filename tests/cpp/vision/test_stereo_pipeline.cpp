@@ -144,6 +144,41 @@ TEST(vision_stereo_pipeline, BallBlobsAreTheSpheresImageEllipses) {
             << mean_bilinear << " px (mean)\n";
 }
 
+TEST(vision_stereo_pipeline, PartlyHiddenBallIsLocatedFromItsOutline) {
+  // A grey ball just in front of the green one hides the bottom of its image (like the hand in the simulator):
+  // the blob centroid moves up, away from the hidden part, and the triangulated point falls outside the
+  // quantisation bound; the outline fitted to the visible edge keeps it inside.
+  for (int w : {320, 640}) {
+    const StereoRig rig = StereoRig::nico_default(w, w * 3 / 4);
+    StereoPipeline fitted(rig, default_object_colours(), ball_config());
+    StereoPipelineConfig centroid_config = ball_config();
+    centroid_config.fit_outline = false;
+    StereoPipeline centroid(rig, default_object_colours(), centroid_config);
+    double worst_fitted = 0.0, worst_centroid = 0.0, mean_fitted = 0.0, mean_centroid = 0.0;
+    const auto points = ball_positions(rig, 30, 17);
+    for (const auto& p : points) {
+      const Eigen::Vector3d occluder = 0.9 * p + Eigen::Vector3d(0.0, 12.0, 0.0);
+      const Pair pair = render(rig, {{p, kBallRadius, rgb8("green")}, {occluder, 10.0, {224, 224, 217}}});
+      const StereoObservation a = fitted.locate(pair.left, pair.right, "hand_ball");
+      const StereoObservation b = centroid.locate(pair.left, pair.right, "hand_ball");
+      ASSERT_TRUE(a.visible && b.visible) << a.reason << " | " << b.reason;
+      const auto whole = sphere_image_area(rig.left(), p, kBallRadius);
+      ASSERT_TRUE(whole);
+      EXPECT_LT(a.left.area_px, 0.9 * *whole);  // partly hidden indeed
+      const double ra = (a.estimate.position_mm - p).norm() / a.estimate.bound_mm;
+      const double rb = (b.estimate.position_mm - p).norm() / b.estimate.bound_mm;
+      EXPECT_LE(ra, 1.0) << "w=" << w << " p=" << p.transpose();
+      worst_fitted = std::max(worst_fitted, ra), worst_centroid = std::max(worst_centroid, rb);
+      mean_fitted += ra / points.size(), mean_centroid += rb / points.size();
+    }
+    std::cout << "[ info ] partly hidden ball at " << w << "x" << w * 3 / 4 << ": error/bound mean " << mean_fitted
+              << " worst " << worst_fitted << " (centroid: mean " << mean_centroid << " worst " << worst_centroid
+              << ")\n";
+    EXPECT_GT(worst_centroid, 1.0);
+    EXPECT_LT(mean_fitted, 0.6 * mean_centroid);
+  }
+}
+
 TEST(vision_stereo_pipeline, GeneralRigUsesTheLinearMethod) {
   const StereoRig rig = general_rig(320, 240);
   ASSERT_FALSE(rig.is_parallel());
