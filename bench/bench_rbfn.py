@@ -2,14 +2,16 @@
 
 On a 6 -> 3 arm (an analytic 6-joint chain, theta in degrees, x in mm, 400 training postures, stereo-like
 noise on the training targets), in one run:
-  - Rbfn.fit_ols for 100, 150, 200 and 300 centres against two numpy implementations of the same algorithm:
+  - Rbfn.fit_ols for 100, 150, 200 and 300 centres (as it runs: the sweep on two threads when a second CPU is
+    free; and pinned to one CPU, "cpp_one_cpu_ms") against two numpy implementations of the same algorithm:
     "numpy_straightforward" (per step: error-reduction ratios, Gram-Schmidt update, then the training error
     by refitting least squares, as MATLAB newrb does) and "numpy_incremental" (the error from the residual,
     no refit: the same shortcut the C++ takes). Both must choose the same centres as the C++.
   - predict + Jacobian per point with 150 centres: one call per point from Python, and batched.
   - held-out RMSE (against the noiseless arm) of RBFN-OLS with the knee-chosen margin (the thesis's way),
-    the best margin in hindsight, random centres, ridge variants, and scikit-learn's GaussianProcessRegressor;
-    the knee-margin fit is timed as a whole (every centre, the size-margin curve, the refit) beside the GP's.
+    the best margin in hindsight, random centres, ridge (and spread) chosen by 5-fold cross-validation on the
+    training set only, and scikit-learn's GaussianProcessRegressor ("ratio_to_gp" sums it up); the knee-margin
+    fit is timed as a whole (every centre, the size-margin curve, the refit) beside the GP's.
 Times are minima over repeats (other processes share the two cores; the load average is recorded); numpy runs
 on one BLAS thread, like the C++.
 Prints a table, then one JSON object as its last line.
@@ -24,7 +26,7 @@ import os
 import platform
 import time
 
-# One BLAS thread: the C++ core is single-threaded, so this is the like-for-like comparison (and two cores are
+# One BLAS thread: the numpy baselines are single-threaded, like the C++ pinned to one CPU (and two cores are
 # shared with other work). Set before numpy is imported; an explicit environment setting wins.
 for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
@@ -34,6 +36,19 @@ from nico._core import build_info  # noqa: E402
 from nico.learning import Rbfn, knee_margin  # noqa: E402
 
 SPREAD = 130.0  # degrees, thesis §4.2.2
+RIDGES = (
+    0.0,
+    1e-10,
+    3e-10,
+    1e-9,
+    3e-9,
+    1e-8,
+    3e-8,
+    1e-7,
+    3e-7,
+    1e-6,
+)  # the ridge grid cross-validation searches
+CV_SPREADS = (100.0, 115.0, 130.0, 145.0, 160.0)  # degrees
 LIMITS = np.array([[-60, 90], [-20, 90], [-60, 60], [0, 120], [-70, 70], [-40, 40]], dtype=float)  # degrees
 LINKS = (150.0, 130.0, 60.0)  # upper arm, forearm, hand [mm]
 
@@ -115,6 +130,16 @@ def best_time(fn, repeats: int) -> float:
     return best
 
 
+def on_one_cpu(fn):
+    """fn() with this process pinned to one CPU (fit_ols then sweeps on the calling thread only)."""
+    cpus = os.sched_getaffinity(0)
+    os.sched_setaffinity(0, {min(cpus)})
+    try:
+        return fn()
+    finally:
+        os.sched_setaffinity(0, cpus)
+
+
 def rmse(F: np.ndarray, Y: np.ndarray) -> float:
     return float(np.sqrt(((F - Y) ** 2).sum(1).mean()))
 
@@ -141,15 +166,22 @@ def main() -> None:
 
     # --- fit time -------------------------------------------------------------------------------
     fit = {}
-    print(f"{'centres':>8} {'C++ ms':>9} {'numpy ms':>10} {'speedup':>8} {'np-incr ms':>11} {'speedup':>8}")
+    print(
+        f"{'centres':>8} {'C++ ms':>9} {'1 CPU ms':>9} {'numpy ms':>10} {'speedup':>8} {'np-incr ms':>11} "
+        f"{'speedup':>8}"
+    )
     for m in (100, 150, 200, 300):
         net = Rbfn.fit_ols(X, Y, SPREAD, 0.0, max_centers=m)
         t_cpp = best_time(lambda m=m: Rbfn.fit_ols(X, Y, SPREAD, 0.0, max_centers=m), args.repeats)
+        t_one = on_one_cpu(
+            lambda m=m: best_time(lambda: Rbfn.fit_ols(X, Y, SPREAD, 0.0, max_centers=m), args.repeats)
+        )
         t_np = best_time(lambda m=m: numpy_ols(X, Y, SPREAD, m, refit=True), 1 if m > 150 else 2)
         t_inc = best_time(lambda m=m: numpy_ols(X, Y, SPREAD, m, refit=False), 3)
         same = numpy_ols(X, Y, SPREAD, m, refit=False) == list(net.selected)
         fit[str(m)] = {
             "cpp_ms": round(1e3 * t_cpp, 3),
+            "cpp_one_cpu_ms": round(1e3 * t_one, 3),
             "numpy_straightforward_ms": round(1e3 * t_np, 1),
             "speedup_vs_straightforward": round(t_np / t_cpp, 1),
             "numpy_incremental_ms": round(1e3 * t_inc, 1),
@@ -158,7 +190,7 @@ def main() -> None:
         }
         f = fit[str(m)]
         print(
-            f"{m:>8} {f['cpp_ms']:>9.3f} {f['numpy_straightforward_ms']:>10.1f} "
+            f"{m:>8} {f['cpp_ms']:>9.3f} {f['cpp_one_cpu_ms']:>9.3f} {f['numpy_straightforward_ms']:>10.1f} "
             f"{f['speedup_vs_straightforward']:>8.1f} {f['numpy_incremental_ms']:>11.1f} "
             f"{f['speedup_vs_incremental']:>8.1f}  same centres: {same}"
         )
@@ -219,11 +251,12 @@ def main() -> None:
         "centres": ols_knee.num_centers,
         "heldout_rmse_mm_mean_of_10": round(float(np.mean([n.rmse(Xt, Yt) for n in rnd])), 3),
     }
-    # What closes the gap to the GP: smaller spreads, every centre, a tiny ridge. ridge penalises ||W||^2 of
-    # Gaussians whose activations are O(1), so useful values are ~1e-10 … 1e-6 (the GP's noise is ~1e-5 of the
-    # kernel's variance). "cv" picks (spread, ridge) by 5-fold cross-validation on the training set only.
+    # What closes the gap to the GP: a ridge term, every centre, the spread. ridge penalises ||W||^2 of
+    # Gaussians whose activations are O(1), so useful values are ~1e-10 ... 1e-6 (the GP's noise is ~1e-5 of
+    # the kernel's variance). The "_cv" entries choose ridge (and spread) by 5-fold cross-validation on the
+    # training set only; the grid is scored on the held-out set (hindsight: what the choice leaves out).
     grid = {}
-    for spread in (100.0, 130.0, 160.0):
+    for spread in (100.0, 115.0, 130.0, 160.0):
         for lam in (0.0, 1e-10, 1e-9, 1e-8, 1e-7, 1e-6):
             n_all = Rbfn.fit_ols(X, Y, spread, 0.0, ridge=lam)
             grid[f"spread={spread:g},ridge={lam:g}"] = {
@@ -233,25 +266,38 @@ def main() -> None:
     acc["rbfn_ols_all_centres_grid"] = grid
     folds = np.array_split(np.random.default_rng(0).permutation(len(X)), 5)
 
-    def cv_error(spread: float, lam: float) -> float:
+    def cv_rmse(spread: float, lam: float, margin: float = 0.0) -> float:
+        """5-fold cross-validated RMSE on the (noisy) training targets."""
         err = 0.0
         for f in folds:
             train = np.setdiff1d(np.arange(len(X)), f)
-            n = Rbfn.fit_ols(X[train], Y[train], spread, 0.0, ridge=lam)
+            n = Rbfn.fit_ols(X[train], Y[train], spread, margin, ridge=lam)
             err += ((n.predict(X[f]) - Y[f]) ** 2).sum()
-        return err
+        return float(np.sqrt(err / len(X)))
 
-    choice = min(
-        ((sp, lam) for sp in (100.0, 130.0, 160.0) for lam in (1e-10, 1e-9, 1e-8, 1e-7, 1e-6)),
-        key=lambda c: cv_error(*c),
+    def cv_entry(spreads, margin_of, name: str, note: str) -> None:
+        """The (spread, ridge) of least CV error over the grid, refitted on the whole training set."""
+        scores = {(sp, lam): cv_rmse(sp, lam, margin_of(sp)) for sp in spreads for lam in RIDGES}
+        sp, lam = min(scores, key=scores.get)
+        net = Rbfn.fit_ols(X, Y, sp, margin_of(sp), ridge=lam)
+        acc[name] = {
+            "chosen_by": note,
+            "spread": sp,
+            "ridge": lam,
+            "margin_mm": round(margin_of(sp), 3),
+            "centres": net.num_centers,
+            "cv_rmse_mm": round(scores[(sp, lam)], 3),
+            "cv_rmse_mm_without_ridge": round(scores[(sp, 0.0)], 3),
+            "heldout_rmse_mm": round(net.rmse(Xt, Yt), 3),
+        }
+
+    cv_entry(
+        (SPREAD,), lambda sp: ols_knee.margin, "rbfn_ols_knee_ridge_cv", "ridge by 5-fold CV, knee margin"
     )
-    cv_net = Rbfn.fit_ols(X, Y, choice[0], 0.0, ridge=choice[1])
-    acc["rbfn_ols_all_centres_cv"] = {
-        "spread": choice[0],
-        "ridge": choice[1],
-        "centres": cv_net.num_centers,
-        "heldout_rmse_mm": round(cv_net.rmse(Xt, Yt), 3),
-    }
+    cv_entry((SPREAD,), lambda sp: 0.0, "rbfn_ols_all_centres_ridge_cv", "ridge by 5-fold CV, every centre")
+    cv_entry(
+        CV_SPREADS, lambda sp: 0.0, "rbfn_ols_all_centres_cv", "spread and ridge by 5-fold CV, every centre"
+    )
     for spread in (100.0, 160.0):
         f = Rbfn.fit_ols(X, Y, spread, 0.0)
         s = f.sizes_for_margins(margins)
@@ -291,6 +337,18 @@ def main() -> None:
         acc["gaussian_process_isotropic"] = {
             "kernel": str(gp_iso.kernel_),
             "heldout_rmse_mm": round(rmse(gp_iso.predict(Xt), Yt), 3),
+        }
+    if "gaussian_process" in acc:
+        gp_rmse = acc["gaussian_process"]["heldout_rmse_mm"]
+        acc["ratio_to_gp"] = {
+            name: round(acc[name]["heldout_rmse_mm"] / gp_rmse, 3)
+            for name in (
+                "rbfn_ols_knee",
+                "rbfn_ols_knee_ridge_cv",
+                "rbfn_ols_all_centres_ridge_cv",
+                "rbfn_ols_all_centres_cv",
+                "gaussian_process_isotropic",
+            )
         }
     out["heldout_accuracy"] = acc
     for name, v in acc.items():

@@ -57,6 +57,8 @@ def _rbfn_headline(r: dict) -> dict:
         out["rbfn_heldout_rmse_ratio_vs_gp"] = round(
             acc["rbfn_ols_knee"]["heldout_rmse_mm"] / gp["heldout_rmse_mm"], 2
         )
+        # every centre, spread and ridge chosen by cross-validation on the training set: what closes the gap
+        out["rbfn_cv_heldout_rmse_ratio_vs_gp"] = acc["ratio_to_gp"]["rbfn_ols_all_centres_cv"]
     return out
 
 

@@ -1,5 +1,7 @@
 """Rbfn and OLS against plain-numpy brute force, the analytic Jacobian, and bad input (issue 4)."""
 
+import os
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -223,6 +225,26 @@ def test_sizes_for_margins_equal_retraining(arm_data):
     for margin, size in zip(margins[:-1], sizes[:-1], strict=True):
         assert Rbfn.fit_ols(X, Y, 130.0, margin).num_centers == size
     assert sizes[-1] == -1  # never reached
+
+
+@pytest.mark.skipif(not hasattr(os, "sched_setaffinity"), reason="needs sched_setaffinity")
+def test_the_same_network_on_one_cpu_and_on_two(arm_data):
+    """Past ~128 samples the sweep runs on two threads when a second CPU is free; pinned to one CPU it runs on
+    the calling thread. Same centres, same order, same weights, bit for bit."""
+    X, Y = arm_data
+    cpus = os.sched_getaffinity(0)
+    os.sched_setaffinity(0, {min(cpus)})
+    try:
+        one = Rbfn.fit_ols(X, Y, 130.0, 0.0, max_centers=300)
+    finally:
+        os.sched_setaffinity(0, cpus)
+    for _ in range(3):
+        two = Rbfn.fit_ols(X, Y, 130.0, 0.0, max_centers=300)
+        np.testing.assert_array_equal(two.selected, one.selected)
+        np.testing.assert_array_equal(two.weights, one.weights)
+        np.testing.assert_array_equal(two.bias, one.bias)
+        np.testing.assert_array_equal(two.training_curve, one.training_curve)
+    assert list(one.selected[:40]) == err_ols(X, Y, 130.0, 40)
 
 
 def test_ridge_shrinks_weights(arm_data):

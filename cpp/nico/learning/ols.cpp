@@ -6,6 +6,11 @@
 /// pass. Columns live in "slots": slots [0, m) hold the chosen columns in order, [m, active_end) the live
 /// candidates, the rest the dropped ones. A(i, j) = q_iᵀp_j/q_iᵀq_i for i < j is the unit upper-triangular factor
 /// (P_chosen = Q A), B(i, :) = q_iᵀr/q_iᵀq_i the targets' coefficients, so the weights are A⁻¹B.
+///
+/// The sweep is bound by L2 bandwidth, so when a second core is free the live candidates are split between the caller
+/// and a helper thread (pair_team.hpp), each sweeping and scoring its slice (ols_step.hpp) in its own core's cache.
+/// Every candidate's arithmetic is the same on either thread and ties go to the lowest sample index, so the centres,
+/// their order and the weights do not depend on the split.
 
 #include "nico/learning/ols.hpp"
 
@@ -17,10 +22,13 @@
 #include <numeric>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include "nico/learning/kernel.hpp"
 #include "nico/learning/least_squares.hpp"
 #include "nico/learning/mgs_kernel.hpp"
+#include "nico/learning/ols_step.hpp"
+#include "nico/learning/pair_team.hpp"
 #include "nico/learning/validate.hpp"
 
 namespace nico::learning {
@@ -50,6 +58,35 @@ double* aligned_doubles(std::vector<double>& buf, std::size_t count) {
   if (buf.size() < count + kSlack) buf.resize(count + kSlack);
   const auto address = reinterpret_cast<std::uintptr_t>(buf.data());
   return buf.data() + ((64 - address % 64) % 64) / sizeof(double);
+}
+
+/// Two threads sweep the candidates when the training set has at least this many samples and OLS may take at least
+/// kTwoThreadSteps steps (smaller fits take less time than starting a thread), and a step only when it touches at
+/// least kTwoThreadWork entries; each thread claims kChunkColumns candidates at a time.
+constexpr Eigen::Index kTwoThreadSamples = 128, kTwoThreadSteps = 16, kTwoThreadWork = 16384, kChunkColumns = 32;
+
+/// The unit upper-triangular factor in slot order, t(i, l) = α_i of the candidate chosen at step l (row-major m×m,
+/// below the diagonal untouched), from the α rows (in the slot order of their step) by replaying the slot swaps.
+void gather_factor(Eigen::Index m, Eigen::Index n, const std::vector<std::int64_t>& chosen,
+                   const std::vector<std::pair<Eigen::Index, Eigen::Index>>& swaps,
+                   const std::vector<std::size_t>& swaps_before, const double* alpha_rows,
+                   const std::vector<std::size_t>& alpha_offset, double* t) {
+  std::vector<std::int64_t> at(static_cast<std::size_t>(n));  // slot -> sample, as the swaps are replayed
+  std::vector<Eigen::Index> slot_of(static_cast<std::size_t>(n));
+  std::iota(at.begin(), at.end(), std::int64_t{0});
+  std::iota(slot_of.begin(), slot_of.end(), Eigen::Index{0});
+  std::size_t s = 0;
+  for (Eigen::Index i = 0; i < m; ++i) {
+    for (; s < swaps_before[static_cast<std::size_t>(i)]; ++s) {
+      const auto [a, b] = swaps[s];
+      std::swap(at[static_cast<std::size_t>(a)], at[static_cast<std::size_t>(b)]);
+      slot_of[static_cast<std::size_t>(at[static_cast<std::size_t>(a)])] = a;
+      slot_of[static_cast<std::size_t>(at[static_cast<std::size_t>(b)])] = b;
+    }
+    const double* row = alpha_rows + alpha_offset[static_cast<std::size_t>(i)] - (i + 1);
+    for (Eigen::Index l = i + 1; l < m; ++l)
+      t[i * m + l] = row[slot_of[static_cast<std::size_t>(chosen[static_cast<std::size_t>(l)])]];
+  }
 }
 
 /// The stopping test after m centres with training RMSE `rmse`.
@@ -135,20 +172,20 @@ Rbfn fit_ols(const RowsRef& X, const RowsRef& Y, const OlsOptions& opt) {
 
   std::vector<std::int64_t> perm(static_cast<std::size_t>(n));
   std::iota(perm.begin(), perm.end(), std::int64_t{0});
-  // A by sample rather than by slot: A(i, s) = α_i of the candidate centred at x_s (max_m×n, row-major; only the
-  // rows of the steps taken are touched). Slot swaps then leave it alone (a column swap of a row-major matrix
-  // touches one cache line per step taken); the factor is gathered into slot order at the end.
+  // α of every step, in slot order: step i's row holds α_i of the slots [i+1, active_end) at that step (the sweep
+  // writes it in place, sequentially). Slot swaps are logged, so the factor can be gathered at the end by replaying
+  // them; nothing is scattered by sample during the loop.
   std::vector<double> local_a;
   std::vector<double>& a_buf = keep_raw ? scratch.a : local_a;
   const auto an = static_cast<std::size_t>(max_m) * static_cast<std::size_t>(n);
-  Eigen::Map<RowMatrixXd> A(aligned_doubles(a_buf, an), max_m, n);
+  double* alpha_rows = aligned_doubles(a_buf, an);
+  std::vector<std::size_t> alpha_offset;  // row i starts at alpha_rows + alpha_offset[i]
+  alpha_offset.reserve(static_cast<std::size_t>(max_m));
+  std::vector<std::pair<Eigen::Index, Eigen::Index>> swaps;
+  std::vector<std::size_t> swaps_before;  // swaps_before[i]: swaps logged before step i's sweep
+  swaps_before.reserve(static_cast<std::size_t>(max_m));
   Eigen::MatrixXd B(max_m, k);
   Eigen::VectorXd a_u = Eigen::VectorXd::Zero(max_m);
-  // S(:, j) -= c·α_j of the last step is deferred to the next scan, which reads S(:, j) anyway (the same
-  // arithmetic, one pass over S instead of two; columns dropped there never need it).
-  Eigen::VectorXd pending_alpha(n);
-  Eigen::RowVectorXd pending_c = Eigen::RowVectorXd::Zero(k);
-  bool pending = false;
   Eigen::Index m = 0, active_end = n;
 
   auto swap_slots = [&](Eigen::Index a, Eigen::Index b) {
@@ -157,8 +194,8 @@ Rbfn fit_ols(const RowsRef& X, const RowsRef& Y, const OlsOptions& opt) {
     std::swap(nu[a], nu[b]);
     std::swap(ref[a], ref[b]);
     S.col(a).swap(S.col(b));
-    std::swap(pending_alpha[a], pending_alpha[b]);
     std::swap(perm[static_cast<std::size_t>(a)], perm[static_cast<std::size_t>(b)]);
+    swaps.emplace_back(a, b);
   };
   // The residual energy of the least-squares fit on the chosen columns plus the bias.
   auto residual_energy = [&]() {
@@ -168,9 +205,48 @@ Rbfn fit_ols(const RowsRef& X, const RowsRef& Y, const OlsOptions& opt) {
     return (R - u * ((u.transpose() * R) / nu_u)).squaredNorm();
   };
 
+  // Each step's sweep and scoring of the live candidates, in two slices when a second core is free (the caller and
+  // one helper thread; the same arithmetic per candidate whichever thread runs it).
+  CandidateSlots slots;
+  slots.columns = P.data();
+  slots.rows = n;
+  slots.nu = nu.data();
+  slots.ref = ref.data();
+  slots.S = S.data();
+  slots.k = k;
+  slots.sample = perm.data();
+  slots.min_residual = opt.min_residual;
+  slots.yy = newrb ? yy.data() : nullptr;
+  struct Scan {
+    const CandidateSlots* slots;
+    const SweepStep* step;
+    Pick best[2];
+  } scan{&slots, nullptr, {}};
+  auto scan_chunk = [](void* context, std::ptrdiff_t begin, std::ptrdiff_t end, int thread) {
+    auto* s = static_cast<Scan*>(context);
+    s->best[thread].merge(scan_candidates(*s->slots, s->step, begin, end));
+  };
+  const bool two_threads =
+      opt.threads != 1 && n >= kTwoThreadSamples && max_m >= kTwoThreadSteps && second_cpu_available();
+  PairTeam team(two_threads);
+  auto scan_slots = [&](Eigen::Index begin, Eigen::Index end, const SweepStep* step) {
+    scan.step = step;
+    scan.best[0] = scan.best[1] = Pick{};
+    const Eigen::Index work = (end - begin) * n;
+    if (team.has_helper() && work >= kTwoThreadWork) {
+      if (team.run(begin, begin + (end - begin) / 2, end, kChunkColumns, scan_chunk, &scan))
+        scan.best[0].merge(scan.best[1]);
+    } else {
+      scan_chunk(&scan, begin, end, 0);
+    }
+    return scan.best[0];
+  };
+
   std::vector<double> curve;
   std::string reason;
   const double kd = static_cast<double>(k);
+  Pick next = scan_slots(0, n, nullptr);
+  Eigen::RowVectorXd c(k);
   for (;;) {
     const double energy = std::max(residual_energy(), 0.0);
     curve.push_back(std::sqrt(energy / static_cast<double>(n)));
@@ -186,59 +262,36 @@ Rbfn fit_ols(const RowsRef& X, const RowsRef& Y, const OlsOptions& opt) {
       reason = "exact_fit";
       break;
     }
-    // The live candidate with the largest error-reduction ratio (ties: the lowest sample index, like argmax).
-    Eigen::Index best = -1;
-    double best_score = -1.0;
-    for (Eigen::Index j = m; j < active_end;) {
-      if (!(nu[j] > opt.min_residual * ref[j])) {  // linearly dependent on the chosen set: drop for good
-        swap_slots(j, --active_end);
-        continue;
+    if (next.dropped) {  // move the linearly dependent candidates out of the live slots for good
+      for (Eigen::Index j = m; j < active_end;) {
+        if (is_dependent(slots, j)) {
+          swap_slots(j, --active_end);
+          if (next.slot == active_end) next.slot = j;
+          continue;
+        }
+        ++j;
       }
-      if (pending)
-        for (Eigen::Index l = 0; l < k; ++l) S(l, j) -= pending_c[l] * pending_alpha[j];
-      double score = 0.0;
-      if (newrb) {
-        for (Eigen::Index l = 0; l < k; ++l)
-          if (yy[l] > 0.0) {
-            const double e = S(l, j) * S(l, j) / (nu[j] * yy[l]);
-            score += e * e;
-          }
-      } else {
-        score = S.col(j).squaredNorm() / nu[j];
-      }
-      if (score > best_score ||
-          (score == best_score && perm[static_cast<std::size_t>(j)] < perm[static_cast<std::size_t>(best)])) {
-        best = j;
-        best_score = score;
-      }
-      ++j;
     }
-    pending = false;  // every live column is up to date now
-    if (best < 0) {
+    if (next.slot < 0) {
       reason = "candidates_exhausted";
       break;
     }
-    swap_slots(m, best);
+    swap_slots(m, next.slot);
     const double nu_q = nu[m];
-    const Eigen::RowVectorXd c = P.col(m).transpose() * R;  // qᵀr (modified Gram–Schmidt on the targets too)
+    c.noalias() = P.col(m).transpose() * R;  // qᵀr (modified Gram–Schmidt on the targets too)
     B.row(m) = c / nu_q;
     R.noalias() -= P.col(m) * B.row(m);
-    const Eigen::Index rest = active_end - (m + 1);
-    if (rest > 0) {
-      // The sweep writes the new norms and the coefficients α_m in place, in slot order.
-      mgs_sweep(P.col(m + 1).data(), n, n, rest, P.col(m).data(), 1.0 / nu_q, &pending_alpha[m + 1], &nu[m + 1]);
-      double* a_row = &A(m, 0);
-      for (Eigen::Index j = m + 1; j < active_end; ++j) a_row[perm[static_cast<std::size_t>(j)]] = pending_alpha[j];
-      pending_c = c;
-      pending = true;
-    }
+    alpha_offset.push_back(m == 0 ? 0 : alpha_offset.back() + static_cast<std::size_t>(n - m));
+    swaps_before.push_back(swaps.size());
     if (newrb) {
       a_u[m] = P.col(m).dot(u) / nu_q;
       u -= a_u[m] * P.col(m);
     }
     ++m;
+    const SweepStep step{P.col(m - 1).data(), 1.0 / nu_q, c.data(), alpha_rows + alpha_offset.back(), m};
+    next = scan_slots(m, active_end, &step);  // the sweep writes the new norms and α_{m−1} in place, in slot order
   }
-
+  team.finish();
   RowMatrixXd centers(m, X.cols());
   for (Eigen::Index i = 0; i < m; ++i) centers.row(i) = X.row(perm[static_cast<std::size_t>(i)]);
 
@@ -272,8 +325,7 @@ Rbfn fit_ols(const RowsRef& X, const RowsRef& Y, const OlsOptions& opt) {
     RowMatrixXd local_t;
     if (!keep_raw) local_t.resize(m, m);
     Eigen::Map<RowMatrixXd> A_chosen(keep_raw ? P_raw.data() : local_t.data(), m, m);
-    for (Eigen::Index i = 0; i < m; ++i)
-      for (Eigen::Index l = i + 1; l < m; ++l) A_chosen(i, l) = A(i, perm[static_cast<std::size_t>(l)]);
+    gather_factor(m, n, perm, swaps, swaps_before, alpha_rows, alpha_offset, A_chosen.data());
     const auto T = A_chosen.triangularView<Eigen::UnitUpper>();
     if (newrb) {
       const double nu_u = u.squaredNorm();

@@ -37,6 +37,9 @@ struct OlsOptions {
   /// A candidate whose orthogonalised squared norm falls below min_residual·(its raw squared norm) is dropped as
   /// linearly dependent on the chosen ones (duplicate inputs, numerically spanned columns).
   double min_residual = 1e-10;
+  /// 0: sweep the candidates on two threads when a second CPU is free and the fit is large enough; 1: on the calling
+  /// thread only. The result is the same either way, bit for bit.
+  int threads = 0;
 };
 
 /// The largest training set fit_ols accepts: it holds two N×N matrices (4 GiB at this N).

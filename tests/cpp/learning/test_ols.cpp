@@ -4,13 +4,16 @@
 
 #include <Eigen/QR>
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include "fixtures.hpp"
 #include "nico/learning/kernel.hpp"
 #include "nico/learning/ols.hpp"
+#include "nico/learning/pair_team.hpp"
 
 namespace nico::learning {
 namespace {
@@ -225,6 +228,69 @@ TEST(Ols, OneSampleAndIdenticalInputs) {
   const Rbfn same = fit_ols(RowMatrixXd::Ones(5, 3), Y, o);
   EXPECT_EQ(same.info().stop_reason, "candidates_exhausted");
   EXPECT_NEAR(same.predict(Eigen::Vector3d(1, 1, 1))[0], 3.0, 1e-12);
+}
+
+/// fit_ols on one thread and on two (when a second CPU is free) gives the same network, bit for bit.
+void expect_same_on_one_and_two_threads(const RowMatrixXd& X, const RowMatrixXd& Y, OlsOptions o) {
+  o.threads = 1;
+  const Rbfn one = fit_ols(X, Y, o);
+  o.threads = 0;
+  for (int repeat = 0; repeat < 3; ++repeat) {
+    const Rbfn two = fit_ols(X, Y, o);
+    EXPECT_EQ(two.info().selected, one.info().selected);
+    EXPECT_EQ(two.info().training_curve, one.info().training_curve);
+    EXPECT_EQ(two.info().stop_reason, one.info().stop_reason);
+    EXPECT_TRUE(two.weights() == one.weights());
+    EXPECT_TRUE(two.bias() == one.bias());
+  }
+}
+
+TEST(Ols, TwoThreadsGiveTheSameNetworkAsOne) {
+  const RowMatrixXd X = test::uniform(400, 6, -90, 90, 21);
+  const RowMatrixXd Y = test::arm_targets(X);
+  OlsOptions o;
+  o.spread = 130.0;
+  o.max_centers = 300;
+  expect_same_on_one_and_two_threads(X, Y, o);
+  o.max_centers = -1;  // to the end: candidates become dependent and are dropped on the way
+  expect_same_on_one_and_two_threads(X, Y, o);
+  o.criterion = OlsCriterion::Newrb;
+  o.margin = 1e-3;
+  o.max_centers = 200;
+  const RowMatrixXd Y_offset = (Y.array() + 100.0).matrix();  // newrb does not centre the targets
+  expect_same_on_one_and_two_threads(X, Y_offset, o);
+  RowMatrixXd X2(400, 6);  // every input twice
+  X2 << X.topRows(200), X.topRows(200);
+  OlsOptions d;
+  d.spread = 130.0;
+  expect_same_on_one_and_two_threads(X2, test::arm_targets(X2), d);
+}
+
+TEST(PairTeam, RunsEveryItemOnceCallAfterCall) {
+  for (const bool helper : {false, true}) {
+    PairTeam team(helper);
+    std::vector<std::atomic<int>> hits(1000);
+    struct Context {
+      std::vector<std::atomic<int>>* hits;
+    } context{&hits};
+    auto fn = [](void* c, std::ptrdiff_t begin, std::ptrdiff_t end, int thread) {
+      EXPECT_TRUE(thread == 0 || thread == 1);
+      for (std::ptrdiff_t i = begin; i < end; ++i) ++(*static_cast<Context*>(c)->hits)[static_cast<std::size_t>(i)];
+    };
+    for (std::ptrdiff_t call = 0; call < 2000; ++call) {
+      const std::ptrdiff_t begin = call % 7, end = 1000 - call % 13;
+      team.run(begin, (begin + end) / 2 + call % 5, end, 1 + call % 40, fn, &context);
+      for (std::ptrdiff_t i = 0; i < 1000; ++i) {
+        const int expected = i >= begin && i < end ? 1 : 0;
+        ASSERT_EQ(hits[static_cast<std::size_t>(i)].exchange(0), expected) << "call " << call << " item " << i;
+      }
+    }
+    team.finish();
+    EXPECT_FALSE(team.has_helper());
+    team.run(0, 500, 1000, 64, fn, &context);  // alone after finish()
+    for (auto& h : hits) EXPECT_EQ(h.load(), 1);
+    EXPECT_FALSE(team.run(5, 5, 5, 8, fn, &context));  // an empty range
+  }
 }
 
 }  // namespace

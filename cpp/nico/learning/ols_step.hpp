@@ -1,0 +1,56 @@
+#pragma once
+/// One step of OLS over a slice of the live candidates: sweep the chosen column out of them, downdate their
+/// coefficients on the targets, and find the slice's best next pick. Slices are independent (fit_ols runs two at
+/// once); each candidate's arithmetic is the same whichever slice holds it.
+
+#include <cstddef>
+#include <cstdint>
+
+namespace nico::learning {
+
+/// The candidates in slots: column j of `columns` (stride `rows`), its squared norm nu[j] after orthogonalisation,
+/// its raw squared norm ref[j], its coefficients S[j·k + l] = p̃_jᵀr_l on the k target residuals and the sample it
+/// is centred at, sample[j].
+struct CandidateSlots {
+  double* columns = nullptr;
+  std::ptrdiff_t rows = 0;
+  double* nu = nullptr;
+  const double* ref = nullptr;
+  double* S = nullptr;
+  std::ptrdiff_t k = 0;
+  const std::int64_t* sample = nullptr;
+  /// A candidate with nu <= min_residual·ref is linearly dependent on the chosen ones.
+  double min_residual = 0.0;
+  /// newrb's score Σ_l (S_l²/(nu·yy_l))² over the outputs with yy_l > 0 if set (yy_l = y_lᵀy_l), else ‖S‖²/nu.
+  const double* yy = nullptr;
+};
+
+/// The chosen column swept out in one step: q, 1/qᵀq, its coefficients c (k) on the residual before the step, and
+/// where the sweep writes α_j = qᵀp_j/qᵀq: alpha[j − first].
+struct SweepStep {
+  const double* q = nullptr;
+  double inv_nu = 0.0;
+  const double* c = nullptr;
+  double* alpha = nullptr;
+  std::ptrdiff_t first = 0;
+};
+
+/// The best candidate of a slice: the largest score, ties to the lowest sample; slot -1 if none is live.
+struct Pick {
+  double score = -1.0;
+  std::ptrdiff_t slot = -1;
+  std::int64_t sample = -1;
+  bool dropped = false;  ///< some candidate of the slice is linearly dependent (to be moved out of the live slots)
+
+  /// The better of the two (the same rule, so the order of merging never matters).
+  void merge(const Pick& other);
+};
+
+/// Whether the candidate in slot j is linearly dependent on the chosen ones.
+inline bool is_dependent(const CandidateSlots& c, std::ptrdiff_t j) { return !(c.nu[j] > c.min_residual * c.ref[j]); }
+
+/// For the slots [begin, end): with a step, the modified Gram–Schmidt sweep (new nu, α) and S(:, j) −= c·α_j; then
+/// the score of every live candidate. Returns the slice's best pick.
+Pick scan_candidates(const CandidateSlots& slots, const SweepStep* step, std::ptrdiff_t begin, std::ptrdiff_t end);
+
+}  // namespace nico::learning
