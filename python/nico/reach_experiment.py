@@ -37,6 +37,13 @@ class ReachConfig:
     small_step: float = 2.0  #: mm, ITGA(f, J~) of Fig. 4.10
     feedback_width: int = 640  #: resolution of the fine phase of §4.3
     feedback_tolerance: float = 0.0  #: mm; 0 = Table 4.1's stop (first step with alpha = 1)
+    #: The step bound as a length of path, the same for every step size: 300 steps of 10 mm. (A 2 mm reach
+    #: that J~'s error and two wrist limits sent 6.6 times the straight distance round stopped 44 mm short
+    #: at 300 steps.)
+    path_budget_mm: float = 3000.0
+
+    def max_steps(self, step_size: float) -> int:
+        return int(np.ceil(self.path_budget_mm / step_size))
 
 
 def _summary(errors: np.ndarray) -> dict:
@@ -62,7 +69,10 @@ def reach_tests(
     paths: dict[str, list] = {}
     for variant in reaching.VARIANTS:
         say(f"ITGA({variant}) step {config.step_size:g} mm")
-        results = [reaching.reach(model.net, arm, t, variant, config.step_size) for t in targets]
+        steps = config.max_steps(config.step_size)
+        results = [
+            reaching.reach(model.net, arm, t, variant, config.step_size, max_steps=steps) for t in targets
+        ]
         tests[f"{variant}_step{config.step_size:g}"] = {
             **_summary(reaching.final_errors(arm, results, targets)),
             "converged_fraction": float(np.mean([r.converged for r in results])),
@@ -70,7 +80,8 @@ def reach_tests(
         }
         paths[variant] = [np.asarray(r.positions) for r in results[:10]]
     say(f"ITGA(fJ~) step {config.small_step:g} mm")
-    results = [reaching.reach(model.net, arm, t, "fJ~", config.small_step) for t in targets]
+    steps = config.max_steps(config.small_step)
+    results = [reaching.reach(model.net, arm, t, "fJ~", config.small_step, max_steps=steps) for t in targets]
     tests[f"fJ~_step{config.small_step:g}"] = _summary(reaching.final_errors(arm, results, targets))
     say(f"§4.3 protocol, feedback at {config.feedback_width}")
     fine = [
