@@ -67,9 +67,21 @@ ItgaStep point_step(const ForwardFn& forward, const JacobianFn& jacobian, const 
   }
   if (truncation.shoulder_estimate) return aim_step(forward, J, theta, x, target, reach, truncation, kept, state, step);
   step.theta = theta;
+  const Eigen::MatrixXd Jp = detail::kept_jacobian(J, kept);
+  step.condition_number = condition_number(Jp);
+  return detail::truncated_update(Jp, dx, theta, kept, reach, truncation, step);
+}
+
+namespace detail {
+Eigen::MatrixXd kept_jacobian(const Eigen::MatrixXd& J, const std::vector<Eigen::Index>& kept) {
   Eigen::MatrixXd Jp(3, static_cast<Eigen::Index>(kept.size()));
   for (std::size_t k = 0; k < kept.size(); ++k) Jp.col(static_cast<Eigen::Index>(k)) = J.col(kept[k]);
-  step.condition_number = condition_number(Jp);
+  return Jp;
+}
+
+ItgaStep truncated_update(const Eigen::MatrixXd& Jp, const Eigen::Vector3d& dx, const Eigen::VectorXd& theta,
+                          const std::vector<Eigen::Index>& kept, const ItgaOptions& reach,
+                          const TruncationOptions& truncation, ItgaStep step) {
   if (step.condition_number > truncation.singular_kappa) {
     step.stop = "singular";
     return step;
@@ -81,9 +93,10 @@ ItgaStep point_step(const ForwardFn& forward, const JacobianFn& jacobian, const 
   }
   Eigen::VectorXd dtheta = Eigen::VectorXd::Zero(theta.size());
   for (std::size_t k = 0; k < kept.size(); ++k) dtheta(kept[k]) = dp(static_cast<Eigen::Index>(k));
-  step.theta = detail::clamp(theta + dtheta, reach.limits);
+  step.theta = clamp(theta + dtheta, reach.limits);
   return step;
 }
+}  // namespace detail
 
 ReachResult point(const ForwardFn& forward, const JacobianFn& jacobian, const Eigen::VectorXd& theta_start,
                   const Eigen::Vector3d& target, const PointOptions& options, const FeedbackFn& feedback) {

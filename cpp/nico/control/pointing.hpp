@@ -70,6 +70,17 @@ ReachResult point(const ForwardFn& forward, const JacobianFn& jacobian, const Ei
 /// std::invalid_argument for bad truncation options (column out of range, none left, threshold ≤ 1, ...).
 std::vector<Eigen::Index> kept_columns(const TruncationOptions& truncation, Eigen::Index d);
 
+namespace detail {
+/// J's `kept` columns: J'.
+Eigen::MatrixXd kept_jacobian(const Eigen::MatrixXd& J, const std::vector<Eigen::Index>& kept);
+/// The truncated update of `step`, whose condition_number is κ(J'): stop "singular" above singular_kappa; else
+/// Δθ' = J'#Δx on the kept joints (damped with reach.damping; (J'ᵀJ')⁻¹J'ᵀΔx when 0), stop "aligned" when J'Δθ' is
+/// below min_progress, otherwise step.theta = θ + Δθ' clamped to the limits. On a stop step.theta is left as given.
+ItgaStep truncated_update(const Eigen::MatrixXd& Jp, const Eigen::Vector3d& dx, const Eigen::VectorXd& theta,
+                          const std::vector<Eigen::Index>& kept, const ItgaOptions& reach,
+                          const TruncationOptions& truncation, ItgaStep step);
+}  // namespace detail
+
 /// One pointing iteration (the loop body of point()): α and Δx as in itga_step; while κ(J) ≤ threshold (and
 /// not latched) the reaching update of `reach` (its step size, damping, limits, null space); above it
 /// Δθ' = J'#Δx on the `kept` columns (damped with reach.damping; (J'ᵀJ')⁻¹J'ᵀΔx when 0), or stop

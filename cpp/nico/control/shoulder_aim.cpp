@@ -95,8 +95,7 @@ ItgaStep aim_step(const ForwardFn& forward, const Eigen::MatrixXd& J, const Eige
                   const TruncationOptions& truncation, const std::vector<Eigen::Index>& kept, PointingState& state,
                   ItgaStep step) {
   step.theta = theta;
-  Eigen::MatrixXd Jp(3, static_cast<Eigen::Index>(kept.size()));
-  for (std::size_t k = 0; k < kept.size(); ++k) Jp.col(static_cast<Eigen::Index>(k)) = J.col(kept[k]);
+  const Eigen::MatrixXd Jp = detail::kept_jacobian(J, kept);
   step.condition_number = condition_number(Jp);
   if (state.goal) {
     step.theta = towards_goal(forward, J, theta, reach, state);
@@ -122,20 +121,8 @@ ItgaStep aim_step(const ForwardFn& forward, const Eigen::MatrixXd& J, const Eige
       return step;
     }
   }
-  if (step.condition_number > truncation.singular_kappa) {
-    step.stop = "singular";
-    return step;
-  }
   const Eigen::Vector3d dx = (aim - x) * std::min(1.0, reach.step_size / miss);
-  const Eigen::VectorXd dp = reach.damping > 0.0 ? pinv_solve(Jp, dx, reach.damping) : least_squares_solve(Jp, dx);
-  if ((Jp * dp).norm() < truncation.min_progress) {
-    step.stop = "aligned";
-    return step;
-  }
-  Eigen::VectorXd dtheta = Eigen::VectorXd::Zero(theta.size());
-  for (std::size_t k = 0; k < kept.size(); ++k) dtheta(kept[k]) = dp(static_cast<Eigen::Index>(k));
-  step.theta = detail::clamp(theta + dtheta, reach.limits);
-  return step;
+  return detail::truncated_update(Jp, dx, theta, kept, reach, truncation, step);
 }
 
 }  // namespace nico::control
