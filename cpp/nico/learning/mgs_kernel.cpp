@@ -40,12 +40,14 @@ NICO_INLINE double sum(V8 v) { return ((v[0] + v[4]) + (v[1] + v[5])) + ((v[2] +
 /// columns kPrefetchCols further on, which the next block reads first: the sweep streams the candidates from L2,
 /// and the hardware prefetcher alone leaves it about 30 % short of L2 bandwidth (measured at 400×400). `last`
 /// is the last column of the matrix; the prefetch never goes past it. Each column's arithmetic is independent of
-/// C and of the prefetch, so neither changes a result.
+/// C and of the prefetch, so neither changes a result. The deferred sweeps are applied in the pass that reads the
+/// columns for the dot product, so they cost no extra pass over L2.
 constexpr std::ptrdiff_t kPrefetchCols = 2;
 
-template <int C>
+template <int C, int D>
 NICO_INLINE void sweep_block(double* first, std::ptrdiff_t n, std::ptrdiff_t stride, const double* q, double inv_nu,
-                             double* alpha, double* norm2, const double* last) {
+                             double* alpha, double* norm2, const double* last, const DeferredSweeps& d,
+                             const double* coef) {
   double* p[C];
   const double* ahead[C];
   V8 acc[C];
@@ -54,22 +56,36 @@ NICO_INLINE void sweep_block(double* first, std::ptrdiff_t n, std::ptrdiff_t str
     ahead[c] = last - p[c] >= kPrefetchCols * stride ? p[c] + kPrefetchCols * stride : p[c];
     acc[c] = V8{};
   }
-  std::ptrdiff_t i = 0;
-  for (; i + kLanes <= n; i += kLanes) {
+  V8 cv[C][D > 0 ? D : 1];  // the deferred coefficients, splatted once per block
+  for (int c = 0; c < C; ++c)
+    for (int l = 0; l < D; ++l) cv[c][l] = splat(coef[c * d.coef_stride + l]);
+  const std::ptrdiff_t tail = n - n % kLanes;
+  for (std::ptrdiff_t i = 0; i < tail; i += kLanes) {
+    V8 x[C];
+    for (int c = 0; c < C; ++c) x[c] = load(p[c] + i);
+    for (int l = 0; l < D; ++l) {
+      const V8 ql = load(d.q + l * n + i);
+      for (int c = 0; c < C; ++c) x[c] -= cv[c][l] * ql;
+    }
     const V8 qv = load(q + i);
-    for (int c = 0; c < C; ++c) acc[c] += qv * load(p[c] + i);
+    for (int c = 0; c < C; ++c) {
+      if (D > 0) store(p[c] + i, x[c]);
+      acc[c] += qv * x[c];
+    }
   }
-  const std::ptrdiff_t tail = i;
   double a[C];
   V8 av[C], nrm[C];
   for (int c = 0; c < C; ++c) {
     double dot = sum(acc[c]);
-    for (std::ptrdiff_t k = tail; k < n; ++k) dot += q[k] * p[c][k];
+    for (std::ptrdiff_t k = tail; k < n; ++k) {
+      for (int l = 0; l < D; ++l) p[c][k] -= coef[c * d.coef_stride + l] * d.q[l * n + k];
+      dot += q[k] * p[c][k];
+    }
     a[c] = dot * inv_nu;
     av[c] = splat(a[c]);
     nrm[c] = V8{};
   }
-  for (i = 0; i + kLanes <= n; i += kLanes) {
+  for (std::ptrdiff_t i = 0; i < tail; i += kLanes) {
     const V8 qv = load(q + i);
     for (int c = 0; c < C; ++c) {
       __builtin_prefetch(ahead[c] + i, 1, 3);
@@ -86,6 +102,28 @@ NICO_INLINE void sweep_block(double* first, std::ptrdiff_t n, std::ptrdiff_t str
     }
     alpha[c] = a[c];
     norm2[c] = s;
+  }
+}
+
+/// The dot products of the sweep for C adjacent columns, with the same arithmetic as sweep_block's.
+template <int C>
+NICO_INLINE void dots_block(const double* first, std::ptrdiff_t n, std::ptrdiff_t stride, const double* q,
+                            double inv_nu, double* alpha) {
+  const double* p[C];
+  V8 acc[C];
+  for (int c = 0; c < C; ++c) {
+    p[c] = first + c * stride;
+    acc[c] = V8{};
+  }
+  std::ptrdiff_t i = 0;
+  for (; i + kLanes <= n; i += kLanes) {
+    const V8 qv = load(q + i);
+    for (int c = 0; c < C; ++c) acc[c] += qv * load(p[c] + i);
+  }
+  for (int c = 0; c < C; ++c) {
+    double dot = sum(acc[c]);
+    for (std::ptrdiff_t k = i; k < n; ++k) dot += q[k] * p[c][k];
+    alpha[c] = dot * inv_nu;
   }
 }
 
@@ -212,17 +250,47 @@ void prepare_candidates(double* columns, std::ptrdiff_t rows, std::ptrdiff_t col
   for (; j < cols; ++j) prepare_block<1>(columns + j * n, n, centre, r, k, ref + j, mean + j, nu + j, S + j * k);
 }
 
-NICO_CLONES
-void mgs_sweep(double* columns, std::ptrdiff_t rows, std::ptrdiff_t stride, std::ptrdiff_t cols, const double* q,
-               double inv_nu, double* alpha, double* norm2) {
-  if (cols <= 0) return;
+/// mgs_sweep with D deferred sweeps.
+template <int D>
+NICO_INLINE void sweep_columns(double* columns, std::ptrdiff_t rows, std::ptrdiff_t stride, std::ptrdiff_t cols,
+                               const double* q, double inv_nu, double* alpha, double* norm2,
+                               const DeferredSweeps& deferred) {
   const double* last = columns + (cols - 1) * stride;
+  auto coef = [&](std::ptrdiff_t j) { return deferred.coef + j * deferred.coef_stride; };
   std::ptrdiff_t j = 0;
   for (; j + 4 <= cols; j += 4)
-    sweep_block<4>(columns + j * stride, rows, stride, q, inv_nu, alpha + j, norm2 + j, last);
+    sweep_block<4, D>(columns + j * stride, rows, stride, q, inv_nu, alpha + j, norm2 + j, last, deferred, coef(j));
   for (; j + 2 <= cols; j += 2)
-    sweep_block<2>(columns + j * stride, rows, stride, q, inv_nu, alpha + j, norm2 + j, last);
-  for (; j < cols; ++j) sweep_block<1>(columns + j * stride, rows, stride, q, inv_nu, alpha + j, norm2 + j, last);
+    sweep_block<2, D>(columns + j * stride, rows, stride, q, inv_nu, alpha + j, norm2 + j, last, deferred, coef(j));
+  for (; j < cols; ++j)
+    sweep_block<1, D>(columns + j * stride, rows, stride, q, inv_nu, alpha + j, norm2 + j, last, deferred, coef(j));
+}
+
+NICO_CLONES
+void mgs_sweep(double* columns, std::ptrdiff_t rows, std::ptrdiff_t stride, std::ptrdiff_t cols, const double* q,
+               double inv_nu, double* alpha, double* norm2, const DeferredSweeps& deferred) {
+  if (cols <= 0) return;
+  static_assert(DeferredSweeps::kMax == 4, "one case per count");
+  switch (deferred.count) {
+    case 0:
+      return sweep_columns<0>(columns, rows, stride, cols, q, inv_nu, alpha, norm2, deferred);
+    case 1:
+      return sweep_columns<1>(columns, rows, stride, cols, q, inv_nu, alpha, norm2, deferred);
+    case 2:
+      return sweep_columns<2>(columns, rows, stride, cols, q, inv_nu, alpha, norm2, deferred);
+    case 3:
+      return sweep_columns<3>(columns, rows, stride, cols, q, inv_nu, alpha, norm2, deferred);
+    default:
+      return sweep_columns<4>(columns, rows, stride, cols, q, inv_nu, alpha, norm2, deferred);
+  }
+}
+
+NICO_CLONES
+void mgs_dots(const double* columns, std::ptrdiff_t rows, std::ptrdiff_t stride, std::ptrdiff_t cols, const double* q,
+              double inv_nu, double* alpha) {
+  std::ptrdiff_t j = 0;
+  for (; j + 4 <= cols; j += 4) dots_block<4>(columns + j * stride, rows, stride, q, inv_nu, alpha + j);
+  for (; j < cols; ++j) dots_block<1>(columns + j * stride, rows, stride, q, inv_nu, alpha + j);
 }
 
 NICO_CLONES
@@ -258,9 +326,12 @@ void gaussian_gram(const double* xt, std::ptrdiff_t n, std::ptrdiff_t d, double 
 #else  // portable scalar versions
 
 void mgs_sweep(double* columns, std::ptrdiff_t rows, std::ptrdiff_t stride, std::ptrdiff_t cols, const double* q,
-               double inv_nu, double* alpha, double* norm2) {
+               double inv_nu, double* alpha, double* norm2, const DeferredSweeps& deferred) {
   for (std::ptrdiff_t j = 0; j < cols; ++j) {
     double* p = columns + j * stride;
+    for (int l = 0; l < deferred.count; ++l)
+      for (std::ptrdiff_t i = 0; i < rows; ++i)
+        p[i] -= deferred.coef[j * deferred.coef_stride + l] * deferred.q[l * rows + i];
     double dot = 0.0;
     for (std::ptrdiff_t i = 0; i < rows; ++i) dot += q[i] * p[i];
     const double a = dot * inv_nu;
@@ -271,6 +342,15 @@ void mgs_sweep(double* columns, std::ptrdiff_t rows, std::ptrdiff_t stride, std:
     }
     alpha[j] = a;
     norm2[j] = nrm;
+  }
+}
+
+void mgs_dots(const double* columns, std::ptrdiff_t rows, std::ptrdiff_t stride, std::ptrdiff_t cols, const double* q,
+              double inv_nu, double* alpha) {
+  for (std::ptrdiff_t j = 0; j < cols; ++j) {
+    double dot = 0.0;
+    for (std::ptrdiff_t i = 0; i < rows; ++i) dot += q[i] * columns[j * stride + i];
+    alpha[j] = dot * inv_nu;
   }
 }
 

@@ -5,10 +5,26 @@
 
 namespace nico::learning {
 
+/// Sweeps not yet applied to a set of columns: `count` chosen columns q_l = q + l·rows (l < count, contiguous) and
+/// column j's coefficients on them, coef[j·coef_stride + l].
+struct DeferredSweeps {
+  static constexpr int kMax = 4;  ///< the most one sweep applies (count <= kMax)
+  const double* q = nullptr;
+  int count = 0;
+  const double* coef = nullptr;
+  std::ptrdiff_t coef_stride = 0;
+};
+
 /// One modified Gram–Schmidt sweep: for each of `cols` columns p (length `rows`, column j at columns + j·stride):
-/// alpha[j] = (q·p)·inv_nu, p ← p − alpha[j]·q, norm2[j] = ‖p‖² (the new norm, exact rather than downdated).
+/// first p ← p − Σ_l coef_l·q_l over the deferred sweeps (in their order), then alpha[j] = (q·p)·inv_nu,
+/// p ← p − alpha[j]·q, norm2[j] = ‖p‖² (the new norm, exact rather than downdated).
 void mgs_sweep(double* columns, std::ptrdiff_t rows, std::ptrdiff_t stride, std::ptrdiff_t cols, const double* q,
-               double inv_nu, double* alpha, double* norm2);
+               double inv_nu, double* alpha, double* norm2, const DeferredSweeps& deferred = {});
+
+/// The first half of a sweep alone: alpha[j] = (q·p_j)·inv_nu for `cols` columns (as in mgs_sweep), which stay
+/// unchanged.
+void mgs_dots(const double* columns, std::ptrdiff_t rows, std::ptrdiff_t stride, std::ptrdiff_t cols, const double* q,
+              double inv_nu, double* alpha);
 
 /// The symmetric Gaussian matrix of n points with themselves: out(i, j) = exp(-beta2·‖x_i − x_j‖²), column-major
 /// n×n. xt holds the points coordinate-major (xt[l·n + i] = coordinate l of point i), d coordinates; the distances

@@ -2,10 +2,10 @@
 ///
 /// Candidate matrix P (N×N): P(i, j) = g(x_i; c = x_j). Modified Gram–Schmidt with pivoting by error-reduction
 /// ratio: the chosen column q is swept out of every remaining candidate (a rank-1 update, one column at a time in
-/// mgs_kernel.cpp), so the candidates stay orthogonal to the chosen set and their exact norms come out of the same
-/// pass. Columns live in "slots": slots [0, m) hold the chosen columns in order, [m, active_end) the live
-/// candidates, the rest the dropped ones. A(i, j) = q_iᵀp_j/q_iᵀq_i for i < j is the unit upper-triangular factor
-/// (P_chosen = Q A), B(i, :) = q_iᵀr/q_iᵀq_i the targets' coefficients, so the weights are A⁻¹B.
+/// mgs_kernel.cpp, deferred on most steps: ols_step.hpp), so the candidates stay orthogonal to the chosen set.
+/// Columns live in "slots": slots [0, m) hold the chosen columns in order, [m, active_end) the live candidates, the
+/// rest the dropped ones. A(i, j) = q_iᵀp_j/q_iᵀq_i for i < j is the unit upper-triangular factor (P_chosen = Q A),
+/// B(i, :) = q_iᵀr/q_iᵀq_i the targets' coefficients, so the weights are A⁻¹B.
 ///
 /// The sweep is bound by L2 bandwidth, so when a second core is free the live candidates are split between the caller
 /// and a helper thread (pair_team.hpp), each sweeping and scoring its slice (ols_step.hpp) in its own core's cache.
@@ -184,6 +184,9 @@ Rbfn fit_ols(const RowsRef& X, const RowsRef& Y, const OlsOptions& opt) {
   std::vector<std::pair<Eigen::Index, Eigen::Index>> swaps;
   std::vector<std::size_t> swaps_before;  // swaps_before[i]: swaps logged before step i's sweep
   swaps_before.reserve(static_cast<std::size_t>(max_m));
+  Eigen::MatrixXd pending(kMaxDeferred, n);  // column j: the α of the sweeps not yet applied to slot j
+  Eigen::VectorXd nu_exact = nu;
+  int deferred = 0;  // how many of the last chosen columns have not been swept out of the candidates yet
   Eigen::MatrixXd B(max_m, k);
   Eigen::VectorXd a_u = Eigen::VectorXd::Zero(max_m);
   Eigen::Index m = 0, active_end = n;
@@ -192,6 +195,8 @@ Rbfn fit_ols(const RowsRef& X, const RowsRef& Y, const OlsOptions& opt) {
     if (a == b) return;
     P.col(a).swap(P.col(b));
     std::swap(nu[a], nu[b]);
+    std::swap(nu_exact[a], nu_exact[b]);
+    pending.col(a).swap(pending.col(b));
     std::swap(ref[a], ref[b]);
     S.col(a).swap(S.col(b));
     std::swap(perm[static_cast<std::size_t>(a)], perm[static_cast<std::size_t>(b)]);
@@ -217,6 +222,8 @@ Rbfn fit_ols(const RowsRef& X, const RowsRef& Y, const OlsOptions& opt) {
   slots.sample = perm.data();
   slots.min_residual = opt.min_residual;
   slots.yy = newrb ? yy.data() : nullptr;
+  slots.pending = pending.data();
+  slots.nu_exact = nu_exact.data();
   struct Scan {
     const CandidateSlots* slots;
     const SweepStep* step;
@@ -277,6 +284,12 @@ Rbfn fit_ols(const RowsRef& X, const RowsRef& Y, const OlsOptions& opt) {
       break;
     }
     swap_slots(m, next.slot);
+    // The pick is swept by the deferred columns now, one at a time with fresh α (modified Gram–Schmidt), so that q
+    // is orthogonal to the chosen columns to working precision; its norm comes out exact.
+    for (Eigen::Index i = m - deferred; i < m; ++i) {
+      double a = 0.0;
+      mgs_sweep(P.col(m).data(), n, n, 1, P.col(i).data(), 1.0 / nu[i], &a, &nu[m]);
+    }
     const double nu_q = nu[m];
     c.noalias() = P.col(m).transpose() * R;  // qᵀr (modified Gram–Schmidt on the targets too)
     B.row(m) = c / nu_q;
@@ -288,8 +301,10 @@ Rbfn fit_ols(const RowsRef& X, const RowsRef& Y, const OlsOptions& opt) {
       u -= a_u[m] * P.col(m);
     }
     ++m;
-    const SweepStep step{P.col(m - 1).data(), 1.0 / nu_q, c.data(), alpha_rows + alpha_offset.back(), m};
-    next = scan_slots(m, active_end, &step);  // the sweep writes the new norms and α_{m−1} in place, in slot order
+    double* alpha = alpha_rows + alpha_offset.back();
+    const SweepStep step{P.col(m - 1).data(), nu_q, 1.0 / nu_q, c.data(), alpha, m, deferred, deferred < kMaxDeferred};
+    next = scan_slots(m, active_end, &step);  // writes the norms and α_{m−1} in place, in slot order
+    deferred = step.defer ? deferred + 1 : 0;
   }
   team.finish();
   RowMatrixXd centers(m, X.cols());

@@ -30,11 +30,42 @@ inline double squared_norm(const double* s, std::ptrdiff_t k) {
   return Eigen::Map<const Eigen::VectorXd>(s, k).squaredNorm();
 }
 
+/// A downdated nu is off by about kMaxDeferred·ε times its last exact value; below this fraction of that value (a
+/// relative error above ~1e-11) it is recomputed instead, as LAPACK's tol3z test does.
+constexpr double kDowndateLimit = 1e-4;
+
+/// Slot j on a deferred step whose downdate cancelled too far: the kept sweeps and this one applied, a fresh α
+/// and the exact norm.
+void refresh(const CandidateSlots& c, const SweepStep& step, std::ptrdiff_t j) {
+  double* pending = c.pending + j * kMaxDeferred;
+  const DeferredSweeps kept{step.q - step.deferred * c.rows, step.deferred, pending, kMaxDeferred};
+  mgs_sweep(c.columns + j * c.rows, c.rows, c.rows, 1, step.q, step.inv_nu, &step.alpha[j - step.first], c.nu + j,
+            kept);
+  c.nu_exact[j] = c.nu[j];
+  for (int l = 0; l <= step.deferred; ++l) pending[l] = 0.0;  // applied: later passes subtract 0·q
+}
+
+/// A deferred step for slot j: keeps α and downdates nu (or refreshes the column).
+inline void defer_sweep(const CandidateSlots& c, const SweepStep& step, std::ptrdiff_t j) {
+  const double alpha = step.alpha[j - step.first];
+  c.nu[j] -= alpha * alpha * step.nu;
+  if (c.nu[j] > kDowndateLimit * c.nu_exact[j])
+    c.pending[j * kMaxDeferred + step.deferred] = alpha;
+  else
+    refresh(c, step, j);
+}
+
 /// The scoring loop for K outputs (0: any number, k).
 template <int K>
-void score_slice(const CandidateSlots& c, const SweepStep* step, std::ptrdiff_t begin, std::ptrdiff_t end, Pick& best) {
+void score_slice(const CandidateSlots& c, const SweepStep* step, std::ptrdiff_t begin, std::ptrdiff_t end, Pick& out) {
   const std::ptrdiff_t k = K > 0 ? K : c.k;
+  Pick best = out;  // a local: in registers, not reloaded after every store through S or nu
   for (std::ptrdiff_t j = begin; j < end; ++j) {
+    if (step && step->defer) {
+      defer_sweep(c, *step, j);
+    } else if (step) {
+      c.nu_exact[j] = c.nu[j];
+    }
     if (is_dependent(c, j)) {
       best.dropped = true;
       continue;
@@ -60,6 +91,7 @@ void score_slice(const CandidateSlots& c, const SweepStep* step, std::ptrdiff_t 
       best.sample = c.sample[j];
     }
   }
+  out = best;
 }
 
 }  // namespace
@@ -67,9 +99,15 @@ void score_slice(const CandidateSlots& c, const SweepStep* step, std::ptrdiff_t 
 Pick scan_candidates(const CandidateSlots& c, const SweepStep* step, std::ptrdiff_t begin, std::ptrdiff_t end) {
   Pick best;
   if (begin >= end) return best;
-  if (step)
+  if (step && step->defer) {
+    mgs_dots(c.columns + begin * c.rows, c.rows, c.rows, end - begin, step->q, step->inv_nu,
+             step->alpha + (begin - step->first));
+  } else if (step) {
+    const DeferredSweeps kept{step->q - step->deferred * c.rows, step->deferred, c.pending + begin * kMaxDeferred,
+                              kMaxDeferred};
     mgs_sweep(c.columns + begin * c.rows, c.rows, c.rows, end - begin, step->q, step->inv_nu,
-              step->alpha + (begin - step->first), c.nu + begin);
+              step->alpha + (begin - step->first), c.nu + begin, kept);
+  }
   switch (c.k) {
     case 1:
       score_slice<1>(c, step, begin, end, best);

@@ -204,5 +204,58 @@ TEST(Kernel, SweepAndPrepareAreColumnwise) {
   }
 }
 
+// A sweep with deferred sweeps subtracts them first, as a plain loop would (to rounding), and again gives every
+// column the result it gets alone; mgs_dots gives the α of a sweep without deferred ones, bit for bit.
+TEST(Kernel, DeferredSweepsAndDotsAreColumnwise) {
+  constexpr int kMax = DeferredSweeps::kMax;
+  for (const std::ptrdiff_t rows : {37, 40}) {
+    for (int count = 0; count <= kMax; ++count) {
+      for (const std::ptrdiff_t cols : {1, 2, 3, 5, 9}) {
+        const std::ptrdiff_t stride = rows + 3;
+        const auto seed = static_cast<unsigned>(100 + 10 * count + cols);
+        const RowMatrixXd src = test::uniform(cols, stride, -1, 1, seed);
+        const RowMatrixXd qsrc = test::uniform(count + 1, rows, -1, 1, seed + 1);
+        const RowMatrixXd csrc = test::uniform(cols, kMax, -0.5, 0.5, seed + 2);
+        const std::vector<double> plain(src.data(), src.data() + src.size());    // column j at j·stride
+        const std::vector<double> qs(qsrc.data(), qsrc.data() + qsrc.size());    // q_0 … q_{count−1}, then q
+        const std::vector<double> coef(csrc.data(), csrc.data() + csrc.size());  // kMax per column
+        const double* q = qs.data() + count * rows;
+        const double q2 = std::inner_product(q, q + rows, q, 0.0);
+        std::vector<double> block = plain, dots(static_cast<std::size_t>(cols)), alpha(dots.size()), norm2(dots.size());
+        mgs_dots(block.data(), rows, stride, cols, q, 1.0 / q2, dots.data());
+        EXPECT_EQ(block, plain);
+        mgs_sweep(block.data(), rows, stride, cols, q, 1.0 / q2, alpha.data(), norm2.data(),
+                  DeferredSweeps{qs.data(), count, coef.data(), kMax});
+        for (std::ptrdiff_t j = 0; j < cols; ++j) {
+          const auto u = static_cast<std::size_t>(j);
+          const auto at = [&](std::ptrdiff_t i) { return static_cast<std::size_t>(j * stride + i); };
+          std::vector<double> one(plain.begin() + j * stride, plain.begin() + j * stride + rows);
+          double a1 = 0.0, n1 = 0.0;
+          mgs_sweep(one.data(), rows, rows, 1, q, 1.0 / q2, &a1, &n1,
+                    DeferredSweeps{qs.data(), count, coef.data() + j * kMax, kMax});
+          EXPECT_EQ(alpha[u], a1);
+          EXPECT_EQ(norm2[u], n1);
+          if (count == 0) EXPECT_EQ(dots[u], alpha[u]);
+          std::vector<double> x(plain.begin() + j * stride, plain.begin() + j * stride + rows);
+          for (int l = 0; l < count; ++l)
+            for (std::ptrdiff_t i = 0; i < rows; ++i)
+              x[static_cast<std::size_t>(i)] -= coef[u * kMax + static_cast<std::size_t>(l)] * qs[l * rows + i];
+          const double a = std::inner_product(x.begin(), x.end(), q, 0.0) / q2;
+          EXPECT_NEAR(alpha[u], a, 1e-13 * (1.0 + std::abs(a)));
+          double nrm = 0.0;
+          for (std::ptrdiff_t i = 0; i < rows; ++i) {
+            const double xi = x[static_cast<std::size_t>(i)] - a * q[i];
+            EXPECT_EQ(block[at(i)], one[static_cast<std::size_t>(i)]);
+            EXPECT_NEAR(block[at(i)], xi, 1e-13);
+            nrm += xi * xi;
+          }
+          EXPECT_NEAR(norm2[u], nrm, 1e-12 * (1.0 + nrm));
+          for (std::ptrdiff_t i = rows; i < stride; ++i) EXPECT_EQ(block[at(i)], plain[at(i)]);  // padding untouched
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace nico::learning
