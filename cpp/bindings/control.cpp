@@ -180,7 +180,7 @@ void bind_reach_controller(py::module_& m) {
                        int max_steps, double damping, double tolerance, const py::object& null_space, bool pointing,
                        double kappa_threshold, std::vector<int> elbow_columns, bool latch, double min_progress,
                        bool redistribute_at_limits, int stall_steps, double stall_mm,
-                       const std::optional<Array>& shoulder_estimate) {
+                       const std::optional<Array>& shoulder_estimate, bool confirm_arrival, double max_joint_step) {
              control::ReachControllerOptions o;
              o.itga.limits = limits_of(lower, upper);
              const Eigen::Index d = joints_of(num_joints, o.itga.limits, forward, jacobian);
@@ -190,6 +190,8 @@ void bind_reach_controller(py::module_& m) {
              o.itga.tolerance = tolerance;
              o.itga.null_space = gradient_of(null_space, d);
              o.itga.redistribute_at_limits = redistribute_at_limits;
+             o.itga.confirm_arrival = confirm_arrival;
+             o.itga.max_joint_step = max_joint_step;
              if (pointing) {
                o.pointing = control::TruncationOptions{};
                o.pointing->kappa_threshold = kappa_threshold;
@@ -207,8 +209,8 @@ void bind_reach_controller(py::module_& m) {
            py::arg("step_size"), py::arg("max_steps"), py::arg("damping"), py::arg("tolerance"), py::arg("null_space"),
            py::arg("pointing"), py::arg("kappa_threshold"), py::arg("elbow_columns"), py::arg("latch"),
            py::arg("min_progress"), py::arg("redistribute_at_limits") = false, py::arg("stall_steps") = 0,
-           py::arg("stall_mm") = 1.0, py::arg("shoulder_estimate") = py::none(),
-           py::keep_alive<1, 2>(),  // an Rbfn's fast path holds a pointer to it
+           py::arg("stall_mm") = 1.0, py::arg("shoulder_estimate") = py::none(), py::arg("confirm_arrival") = false,
+           py::arg("max_joint_step") = 0.0, py::keep_alive<1, 2>(),  // an Rbfn's fast path holds a pointer to it
            py::keep_alive<1, 3>())
       .def(
           "set_target", [](ReachController& c, const Array& target) { c.set_target(point_arg(target, "target")); },
@@ -272,7 +274,7 @@ void bind_control(py::module_& m) {
       [](const py::object& forward, const py::object& jacobian, const Array& theta0, const Array& target,
          double step_size, int max_steps, const py::object& feedback, const std::optional<Array>& lower,
          const std::optional<Array>& upper, double damping, double tolerance, const py::object& null_space,
-         bool redistribute_at_limits) {
+         bool redistribute_at_limits, bool confirm_arrival, double max_joint_step) {
         const Eigen::VectorXd q0 = vector_arg(theta0, "theta0");
         const Eigen::Vector3d xt = point_arg(target, "target");
         const auto f = forward_of(forward, q0.size());
@@ -286,6 +288,8 @@ void bind_control(py::module_& m) {
         o.limits = limits_of(lower, upper);
         o.null_space = gradient_of(null_space, q0.size());
         o.redistribute_at_limits = redistribute_at_limits;
+        o.confirm_arrival = confirm_arrival;
+        o.max_joint_step = max_joint_step;
         ReachResult r;
         {
           py::gil_scoped_release release;
@@ -296,7 +300,7 @@ void bind_control(py::module_& m) {
       py::arg("forward"), py::arg("jacobian"), py::arg("theta0"), py::arg("target"), py::arg("step_size"),
       py::arg("max_steps"), py::arg("feedback"), py::arg("lower"), py::arg("upper"), py::arg("damping"),
       py::arg("tolerance"), py::arg("null_space"), py::arg("redistribute_at_limits") = false,
-      "Table 4.1 ITGA; use nico.itga.");
+      py::arg("confirm_arrival") = false, py::arg("max_joint_step") = 0.0, "Table 4.1 ITGA; use nico.itga.");
 
   m.def(
       "_point",

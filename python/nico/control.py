@@ -75,6 +75,8 @@ def itga(
     tolerance: float = 0.0,
     null_space: Callable[[np.ndarray], np.ndarray] | None = None,
     redistribute_at_limits: bool = False,
+    confirm_arrival: bool = False,
+    max_joint_step: float = 0.0,
 ) -> ReachResult:
     """Reach ``target`` (mm) from ``theta0`` (deg) with the Incremental Trajectory Generation Algorithm.
 
@@ -85,7 +87,11 @@ def itga(
     (``converged`` False). ``tolerance`` > 0 keeps taking α = 1 steps until ‖target − x~‖ ≤ tolerance.
     ``null_space(θ)`` adds (I − J#J)·z (Eq. 4.6; fold gain and sign into z). ``redistribute_at_limits``
     (beyond the thesis) holds a joint the step would push past its limit at the limit and re-solves the
-    rest of Δx over the other joints, so a pinned joint cannot stall the reach. Non-finite θ0 or target
+    rest of Δx over the other joints, so a pinned joint cannot stall the reach. ``confirm_arrival`` (beyond
+    the thesis) ends the reach after the α = 1 step only if the new x~ lies within ``step_size`` of the
+    target, else goes on: a last step sent astray (by J~'s error, or joints pinned at their limits) is
+    corrected instead of taken as arrival. ``max_joint_step`` > 0 (deg) scales a step down until no joint
+    moves more than that, and its α with it (so it is no arrival). Non-finite θ0 or target
     raise ValueError; a model returning NaN raises RuntimeError.
     """
     theta0 = _vector(theta0, "theta0")
@@ -104,6 +110,8 @@ def itga(
         float(tolerance),
         null_space,
         bool(redistribute_at_limits),
+        bool(confirm_arrival),
+        float(max_joint_step),
     )
 
 
@@ -180,7 +188,10 @@ class ReachController(_CoreReachController):
     A NaN joint state holds the last command. Feeding each command back as the next ``theta`` gives
     the path of ``itga`` (or of ``point`` with ``pointing=True``) with the same arguments.
     ``forward`` / ``jacobian`` as for :func:`itga`; ``num_joints`` is needed only when neither the
-    limits nor an Rbfn tell it. ``shoulder_estimate`` (with ``pointing``): as for :func:`point`.
+    limits nor an Rbfn tell it. ``shoulder_estimate`` (with ``pointing``): as for :func:`point`;
+    ``confirm_arrival`` and ``max_joint_step``: as for :func:`itga`. With a ``tolerance`` or
+    ``confirm_arrival``, whether a step arrived is decided on the next tick's x~, which then holds
+    (``CONVERGED``, ``moved`` False) or steps on.
     """
 
     def __init__(
@@ -204,6 +215,8 @@ class ReachController(_CoreReachController):
         stall_steps: int = 0,
         stall_mm: float = 1.0,
         shoulder_estimate: Sequence[float] | np.ndarray | None = None,
+        confirm_arrival: bool = False,
+        max_joint_step: float = 0.0,
     ) -> None:
         rows = None if joint_limits is None else len(joint_limits)
         lower, upper = _limits(joint_limits, rows)
@@ -227,4 +240,6 @@ class ReachController(_CoreReachController):
             int(stall_steps),
             float(stall_mm),
             None if shoulder_estimate is None else _vector(shoulder_estimate, "shoulder_estimate"),
+            bool(confirm_arrival),
+            float(max_joint_step),
         )

@@ -28,6 +28,11 @@ POINTING_DAMPING = 0.5
 #: A reach that gained less than 1 mm over 5 steps has failed: it turns into pointing (the learned J~
 #: off the babbled postures may never pass the κ threshold).
 POINTING_STALL = {"stall_steps": 5, "stall_mm": 1.0}
+#: The feedback phase of §4.3 (5 mm steps near the target): a step ends the reach only once the hand seen (or
+#: predicted) after it is within a step of the target, and no joint moves more than 20 deg in one step. A 5 mm
+#: last step re-solved over the weak columns left by joints at their limits swung the lower-arm twist 64 deg,
+#: the hand out of view, and the reach ended 30-47 mm off as "converged".
+FEEDBACK_PHASE = {"confirm_arrival": True, "max_joint_step": 20.0}
 
 
 @dataclasses.dataclass
@@ -99,10 +104,11 @@ def reach(
     tolerance: float = 0.0,
     max_steps: int = 300,
     redistribute_at_limits: bool = True,
+    confirm_arrival: bool = False,
 ) -> control.ReachResult:
     """One ITGA reach from the mid-range posture. A joint the step would push past its limit is held there
     and the others take up the rest of the step (``redistribute_at_limits``, beyond Table 4.1's plain
-    clamp, which let one of 100 targets stall 87 mm short)."""
+    clamp, which let one of 100 targets stall 87 mm short). ``confirm_arrival``: see :func:`nico.itga`."""
     forward, jacobian = variant_functions(variant, net, arm)
     return control.itga(
         forward,
@@ -115,6 +121,7 @@ def reach(
         joint_limits=arm.limits_deg,
         tolerance=tolerance,
         redistribute_at_limits=redistribute_at_limits,
+        confirm_arrival=confirm_arrival,
     )
 
 
@@ -144,7 +151,8 @@ def protocol_4_3(
     tolerance: float = 0.0,
 ) -> tuple[control.ReachResult, control.ReachResult]:
     """§4.3: blind 10 mm steps until the predicted distance is below 50 mm, then 5 mm steps with the hand
-    perceived at 640×480 whenever visible. Returns the (coarse, fine) phases."""
+    perceived at 640×480 whenever visible, with :data:`FEEDBACK_PHASE`'s arrival check and joint-step bound.
+    Returns the (coarse, fine) phases."""
     coarse = reach(net, arm, target, "f~J~", coarse_step)
     path = np.asarray(coarse.path) if len(coarse.path) else arm.mid_range_deg[None]
     predicted = np.linalg.norm(net.predict(path) - target, axis=1)
@@ -161,6 +169,7 @@ def protocol_4_3(
         joint_limits=arm.limits_deg,
         tolerance=tolerance,
         redistribute_at_limits=True,
+        **FEEDBACK_PHASE,
     )
     return coarse, fine
 

@@ -39,7 +39,10 @@ class RobotReachConfig:
     coarse_width: int = 320
     fine_width: int = 640
     max_ticks: int = 120
-    tolerance_mm: float = 1.0  #: the fine phase keeps stepping until the perceived hand is this close
+    #: mm. 0: the fine phase ends as §4.3's does (reaching.FEEDBACK_PHASE: after a full step that leaves x~
+    #: within a step of the target); > 0: it keeps stepping until x~ (the hand as seen, when it is) is this
+    #: close. At 1 mm most reaches ran to max_ticks: the servos do not follow the last tenths of a degree.
+    tolerance_mm: float = 0.0
     max_point_ticks: int = 400  #: pointing's step cap (10 mm steps; the shoulder-only phase is slow)
 
 
@@ -74,7 +77,8 @@ class RobotReacher:
         for _ in range(ticks):
             self.robot.tick()
 
-    def _controller(self, step: float, tolerance: float) -> control.ReachController:
+    def _controller(self, step: float, tolerance: float, feedback: bool = False) -> control.ReachController:
+        """The coarse (blind) or, with ``feedback``, the fine phase's controller (reaching.FEEDBACK_PHASE)."""
         return control.ReachController(
             self.net,
             self.net,
@@ -83,6 +87,7 @@ class RobotReacher:
             max_steps=self.config.max_ticks,
             tolerance=tolerance,
             redistribute_at_limits=True,
+            **(reaching.FEEDBACK_PHASE if feedback else {}),
         )
 
     def _see_target(self, target_world_m: np.ndarray) -> np.ndarray | None:
@@ -125,7 +130,7 @@ class RobotReacher:
             ticks += 1
             if tick.state != control.ReachState.REACHING:
                 break
-        fine = self._controller(c.fine_step, c.tolerance_mm)
+        fine = self._controller(c.fine_step, c.tolerance_mm, feedback=True)
         fine.set_target(target)
         while ticks < c.max_ticks:
             hand = self.perceive("hand_ball", c.fine_width)

@@ -86,6 +86,17 @@ def test_table_4_1_stops_at_the_first_full_step():
     assert np.linalg.norm(t - (r.positions[-2] if r.steps > 1 else r.position_start)) <= 10.0
 
 
+def test_the_feedback_phase_options_bound_joint_steps_and_confirm_arrival():
+    t = reachable_targets(1, 2)[0]
+    r = itga(forward, jacobian, MID, t, max_joint_step=0.5, confirm_arrival=True)
+    assert r.converged and r.distance <= 10.0
+    steps = np.abs(np.diff(np.vstack([MID, r.path]), axis=0)).max(axis=1)
+    assert steps.max() <= 0.5 + 1e-9
+    assert r.steps > itga(forward, jacobian, MID, t).steps
+    with pytest.raises(ValueError):
+        itga(forward, jacobian, MID, t, max_joint_step=-1.0)
+
+
 def test_joint_limits_are_respected():
     limits = LIMITS.copy()
     limits[3, 1] = 40.0

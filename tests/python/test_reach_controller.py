@@ -42,6 +42,17 @@ def test_ticks_follow_the_itga_path_with_python_callables():
     np.testing.assert_allclose(ticks[-1].predicted, forward(ticks[-1].command))
 
 
+def test_confirmed_arrival_is_decided_on_the_next_tick():
+    target = reachable_targets(1, 32)[0]
+    options = {"confirm_arrival": True, "max_joint_step": 2.0, "step_size": 5.0}
+    batch = itga(forward, jacobian, MID, target, joint_limits=LIMITS, **options)
+    controller = ReachController(forward, jacobian, LIMITS, **options)
+    controller.set_target(target)
+    ticks = run(controller, MID, perceive=forward)
+    np.testing.assert_array_equal(np.array([t.command for t in ticks]), batch.path)
+    assert ticks[-1].state == ReachState.REACHING and controller.state == ReachState.CONVERGED
+
+
 def test_an_rbfn_runs_in_cpp_and_matches_its_bound_methods(net):
     target = reachable_targets(1, 32)[0]
     batch = itga(net, net, MID, target, joint_limits=LIMITS)

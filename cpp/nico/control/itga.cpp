@@ -166,20 +166,31 @@ ItgaStep itga_step(const JacobianFn& jacobian, const Eigen::VectorXd& theta, con
   step.alpha = detail::step_towards(target, x, options.step_size, dx);
   const Eigen::MatrixXd J = detail::jacobian_at(jacobian, theta);
   step.theta = detail::reach_update(J, theta, dx, options);
+  const double largest = (step.theta - theta).cwiseAbs().maxCoeff();
+  if (options.max_joint_step > 0.0 && largest > options.max_joint_step) {  // between θ and θ_new: within the limits
+    const double scale = options.max_joint_step / largest;
+    step.theta = theta + scale * (step.theta - theta);
+    step.alpha *= scale;
+  }
   step.condition_number = condition_number(J);
   return step;
 }
 
 bool itga_done(const ItgaOptions& options, double alpha, double distance) {
-  return options.tolerance > 0.0 ? distance <= options.tolerance : alpha == 1.0;
+  if (options.tolerance > 0.0) return distance <= options.tolerance;
+  return alpha == 1.0 && (!options.confirm_arrival || distance <= options.step_size);
+}
+
+bool arrival_needs_observation(const ItgaOptions& options) {
+  return options.tolerance > 0.0 || options.confirm_arrival;
 }
 
 ReachResult itga(const ForwardFn& forward, const JacobianFn& jacobian, const Eigen::VectorXd& theta_start,
                  const Eigen::Vector3d& target, const ItgaOptions& options, const FeedbackFn& feedback) {
   if (!forward || !jacobian) throw std::invalid_argument("itga: forward and jacobian must be callable");
   detail::check_inputs(theta_start, target, options.step_size, options.max_steps, options.limits);
-  if (!(options.damping >= 0.0) || !(options.tolerance >= 0.0))
-    throw std::invalid_argument("itga: damping and tolerance must be >= 0");
+  if (!(options.damping >= 0.0) || !(options.tolerance >= 0.0) || !(options.max_joint_step >= 0.0))
+    throw std::invalid_argument("itga: damping, tolerance and max_joint_step must be >= 0");
 
   ReachResult r = detail::start_result(forward, feedback, theta_start, target);
   Eigen::Vector3d x = r.position_start;

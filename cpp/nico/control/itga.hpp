@@ -39,6 +39,14 @@ struct ItgaOptions {
   /// is re-solved over the other joints (repeatedly), instead of losing that part of the step to the clamp.
   /// Without it a joint pinned at a limit can stall the whole reach.
   bool redistribute_at_limits = false;
+  /// Beyond Table 4.1: the α = 1 step ends the reach only if the x̃ it leads to lies within step_size of the
+  /// target; otherwise ITGA goes on. A last step that J̃'s error or joints pinned at their limits sent astray
+  /// (f̃ far from where J̃ said, or the hand seen elsewhere) is then corrected instead of taken as arrival.
+  bool confirm_arrival = false;
+  /// > 0: the step is scaled down until no joint moves more than this (deg), and its α with it (so it is no
+  /// arrival). A small Δx that needs tens of degrees is where J̃'s linearisation cannot be trusted (a joint
+  /// limit left only weak columns); 0: unbounded, as in Table 4.1.
+  double max_joint_step = 0.0;
   /// Eq. 4.6 option: θ ← θ + J#Δx + (I − J#J) z(θ); the caller folds the gain and the sign of ∇H into z.
   GradientFn null_space;
 };
@@ -60,14 +68,18 @@ struct ItgaStep {
 };
 
 /// One ITGA iteration from θ̃ with estimate x̃: α = min(1, step/‖xt − x̃‖), Δx = α(xt − x̃),
-/// θ̃ ← clamp(θ̃ + J#(θ̃)Δx [+ (I − J#J) z(θ̃)]). itga() and the tick-wise ReachController both run it.
+/// θ̃ ← clamp(θ̃ + J#(θ̃)Δx [+ (I − J#J) z(θ̃)]), scaled to max_joint_step. itga() and the tick-wise
+/// ReachController both run it.
 /// Throws std::runtime_error if J or z is non-finite or wrongly shaped.
 ItgaStep itga_step(const JacobianFn& jacobian, const Eigen::VectorXd& theta, const Eigen::Vector3d& x,
                    const Eigen::Vector3d& target, const ItgaOptions& options);
 
-/// Whether a reach ends after a step with `alpha` that left `distance` (mm) to go: α = 1 (Table 4.1), or
-/// distance ≤ tolerance when options.tolerance > 0.
+/// Whether a reach ends after a step with `alpha` whose new x̃ is `distance` (mm) from the target: α = 1
+/// (Table 4.1; with confirm_arrival, and distance ≤ step_size), or distance ≤ tolerance when tolerance > 0.
 bool itga_done(const ItgaOptions& options, double alpha, double distance);
+
+/// Whether itga_done needs the x̃ observed after the step (tolerance or confirm_arrival), not α alone.
+bool arrival_needs_observation(const ItgaOptions& options);
 
 namespace detail {
 /// Checks of the settings alone (step size, step cap, limits of d joints); throws std::invalid_argument.

@@ -40,8 +40,8 @@ ReachController::ReachController(ForwardFn forward, JacobianFn jacobian, Eigen::
   if (d_ < 1) throw std::invalid_argument("reach controller: num_joints must be >= 1");
   const ItgaOptions& o = options_.itga;
   detail::check_settings(o.step_size, o.max_steps, o.limits, d_);
-  if (!(o.damping >= 0.0) || !(o.tolerance >= 0.0))
-    throw std::invalid_argument("reach controller: damping and tolerance must be >= 0");
+  if (!(o.damping >= 0.0) || !(o.tolerance >= 0.0) || !(o.max_joint_step >= 0.0))
+    throw std::invalid_argument("reach controller: damping, tolerance and max_joint_step must be >= 0");
   if (options_.pointing) {
     if (o.null_space) throw std::invalid_argument("reach controller: the null-space term is not used with pointing");
     kept_ = kept_columns(*options_.pointing, d_);
@@ -70,12 +70,20 @@ void ReachController::set_target(const Eigen::Vector3d& target_mm) {
   target_ = target_mm;
   moving_ = true;
   steps_ = 0;
+  // α = 0: no step yet, so the first tick checks only the tolerance, as itga() does before its first step
+  alpha_to_confirm_.reset();
+  if (decides_on_observation()) alpha_to_confirm_ = 0.0;
   pointing_state_ = {};
   state_ = ReachState::kReaching;
 }
 
+bool ReachController::decides_on_observation() const {
+  return !options_.pointing && arrival_needs_observation(options_.itga);
+}
+
 void ReachController::clear_target() {
   target_.reset();
+  alpha_to_confirm_.reset();
   moving_ = false;
   state_ = ReachState::kIdle;
 }
@@ -111,6 +119,18 @@ ReachTick ReachController::tick(const Eigen::VectorXd& theta_deg,
     const bool seen = perceived_hand && perceived_hand->allFinite();
     const Eigen::Vector3d x = seen ? *perceived_hand : predict(forward_, theta_deg);
     const ItgaOptions& o = options_.itga;
+    if (alpha_to_confirm_) {  // whether the last step arrived, decided on this observation as itga() does
+      const double alpha = *alpha_to_confirm_;
+      alpha_to_confirm_.reset();
+      if (itga_done(o, alpha, (*target_ - x).norm())) {
+        finish(ReachState::kConverged);
+        return hold("");
+      }
+      if (steps_ >= o.max_steps) {
+        finish(ReachState::kNotConverged);
+        return hold("");
+      }
+    }
     const ItgaStep step = options_.pointing ? point_step(forward_, jacobian_, theta_deg, x, *target_, o,
                                                          *options_.pointing, kept_, pointing_state_)
                                             : itga_step(jacobian_, theta_deg, x, *target_, o);
@@ -128,13 +148,16 @@ ReachTick ReachController::tick(const Eigen::VectorXd& theta_deg,
     last_.command = step.theta;
     last_.predicted = predicted;
     last_.distance = (*target_ - predicted).norm();
-    const bool done = options_.pointing ? step.alpha == 1.0 : itga_done(o, step.alpha, last_.distance);
-    if (done)
+    if (decides_on_observation()) {
+      alpha_to_confirm_ = step.alpha;
+      state_ = ReachState::kReaching;
+    } else if (options_.pointing ? step.alpha == 1.0 : itga_done(o, step.alpha, last_.distance)) {
       finish(ReachState::kConverged);
-    else if (steps_ >= o.max_steps)
+    } else if (steps_ >= o.max_steps) {
       finish(ReachState::kNotConverged);
-    else
+    } else {
       state_ = step.truncated ? ReachState::kPointing : ReachState::kReaching;
+    }
     ReachTick t = hold(seen || !perceived_hand ? "" : "perceived hand contains NaN or inf: ignored");
     t.moved = true;
     t.visual_feedback = seen;

@@ -64,7 +64,9 @@ class ReachController {
 
   /// One iteration of Table 4.1 from the measured θ (deg): x̃ = perceived_hand (mm) if given and finite, else
   /// f̃(θ); θ_new = clamp(θ + J#Δx) (or the pointing step). Only while kReaching/kPointing; other states hold.
-  /// A non-finite or mis-sized θ holds the last command and reports the error; never emits NaN.
+  /// A non-finite or mis-sized θ holds the last command and reports the error; never emits NaN. With a tolerance
+  /// or confirm_arrival, whether a step arrived is decided on the next tick's x̃: that tick holds (converged) or
+  /// steps on.
   ReachTick tick(const Eigen::VectorXd& theta_deg, const std::optional<Eigen::Vector3d>& perceived_hand = {});
 
   ReachState state() const { return state_; }
@@ -77,6 +79,9 @@ class ReachController {
   ReachTick hold(std::string error);
   /// Ends the movement in a holding state.
   void finish(ReachState state);
+  /// Whether a reach ends on the x̃ observed after its step (tolerance, confirm_arrival), i.e. on the next tick:
+  /// the controller learns where the hand went only from the next joint state and perceived hand.
+  bool decides_on_observation() const;
 
   ForwardFn forward_;
   JacobianFn jacobian_;
@@ -87,8 +92,9 @@ class ReachController {
   std::optional<Eigen::Vector3d> target_;
   bool moving_ = false;  // ticks iterate (reaching or pointing, not yet finished)
   int steps_ = 0;
-  PointingState pointing_state_;  // pointing's latch and stall window
-  ReachTick last_;                // the latest tick's report; its command is the one held
+  std::optional<double> alpha_to_confirm_;  // the last step's α, while whether it arrived awaits the next tick
+  PointingState pointing_state_;            // pointing's latch and stall window
+  ReachTick last_;                          // the latest tick's report; its command is the one held
 };
 
 }  // namespace nico::control

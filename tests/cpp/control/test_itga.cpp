@@ -70,6 +70,54 @@ TEST(Itga, Table41StopsAfterTheFirstFullStep) {
   }
 }
 
+TEST(Itga, ConfirmingArrivalCorrectsAStrayLastStep) {
+  const Arm arm;
+  for (const auto& t : reachable_targets(arm, 10, 7)) {
+    const ReachResult exact = itga(arm.f(), arm.J(), Arm::mid(), t);
+    ASSERT_GE(exact.steps, 2);
+    const Eigen::Vector3d before(exact.positions.row(exact.steps - 2));
+    if ((t - before).norm() < 2.0) continue;  // the overshoot below must end more than a step away
+    // J~ is wrong (ten times too weak) at the posture the last step starts from: that step overshoots 10x
+    const Eigen::VectorXd last_start = exact.path.row(exact.steps - 2).transpose();
+    const JacobianFn stray = [&](const Eigen::VectorXd& q) -> Eigen::MatrixXd {
+      return q == last_start ? Eigen::MatrixXd(0.1 * arm.jacobian(q)) : arm.jacobian(q);
+    };
+    const ReachResult table = itga(arm.f(), stray, Arm::mid(), t);
+    ASSERT_TRUE(table.converged);  // Table 4.1 takes the α = 1 step as arrival
+    EXPECT_GT(table.distance, 10.0);
+    ItgaOptions o;
+    o.confirm_arrival = true;
+    const ReachResult confirmed = itga(arm.f(), stray, Arm::mid(), t, o);
+    ASSERT_TRUE(confirmed.converged);
+    EXPECT_GT(confirmed.steps, table.steps);
+    EXPECT_LE(confirmed.distance, o.step_size);
+    EXPECT_LT((arm.forward(confirmed.theta) - t).norm(), 1.0);
+    return;
+  }
+  FAIL() << "no target ended its reach with a last step above 2 mm";
+}
+
+TEST(Itga, AJointStepBoundScalesTheStepAndItsAlpha) {
+  const Arm arm;
+  ItgaOptions bounded;
+  bounded.max_joint_step = 0.5;  // deg: far below the 10 mm steps' joint motion
+  for (const auto& t : reachable_targets(arm, 5, 8)) {
+    const ReachResult free = itga(arm.f(), arm.J(), Arm::mid(), t);
+    const ReachResult r = itga(arm.f(), arm.J(), Arm::mid(), t, bounded);
+    ASSERT_TRUE(r.converged);
+    EXPECT_GT(r.steps, free.steps);
+    Eigen::VectorXd before = Arm::mid();
+    for (int i = 0; i < r.steps; ++i) {
+      EXPECT_LE((r.path.row(i).transpose() - before).cwiseAbs().maxCoeff(), 0.5 + 1e-12) << "step " << i;
+      before = r.path.row(i).transpose();
+    }
+    // a scaled step is no arrival: the reach ends with a full, unscaled step
+    EXPECT_LT(r.distance, 1.0);
+  }
+  bounded.max_joint_step = -1.0;
+  EXPECT_THROW(itga(arm.f(), arm.J(), Arm::mid(), reachable_targets(arm, 1, 8)[0], bounded), std::invalid_argument);
+}
+
 TEST(Itga, TheStepBoundHolds) {
   const Arm arm;
   for (const double step : {10.0, 2.0}) {

@@ -92,6 +92,40 @@ TEST(ReachController, FeedbackReplacesThePredictionAsInItga) {
   EXPECT_LT((arm.forward(ticks.back().command) - t).norm(), 0.5);
 }
 
+TEST(ReachController, ArrivalDecidedOnTheNextObservationAsInItga) {
+  const Arm arm;
+  Arm biased = arm;
+  biased.shoulder += Eigen::Vector3d(15, -10, 5);
+  const FeedbackFn eye = [&](const Eigen::VectorXd& q) { return std::optional<Eigen::Vector3d>(arm.forward(q)); };
+  for (const bool confirm : {true, false}) {
+    ReachControllerOptions o = with_limits();
+    o.itga.step_size = 5.0;
+    o.itga.confirm_arrival = confirm;
+    o.itga.tolerance = confirm ? 0.0 : 0.05;
+    for (const auto& t : targets(arm, 5, 25)) {
+      const ReachResult r = itga(biased.f(), arm.J(), Arm::mid(), t, o.itga, eye);
+      ASSERT_TRUE(r.converged);
+      ReachController c(biased.f(), arm.J(), 4, o);
+      c.set_target(t);
+      const auto ticks = run(c, Arm::mid(), 10000, eye);
+      expect_same_path(ticks, r);
+      // the tick after the last step saw the hand arrive: converged, holding the last command
+      EXPECT_EQ(ticks.back().state, ReachState::kReaching);
+      EXPECT_EQ(c.state(), ReachState::kConverged);
+      const ReachTick after = c.tick(ticks.back().command, eye(ticks.back().command));
+      EXPECT_FALSE(after.moved);
+      EXPECT_EQ(after.command, r.theta);
+    }
+  }
+  // a start within the tolerance converges without a step, as in itga()
+  ReachControllerOptions o = with_limits();
+  o.itga.tolerance = 1.0;
+  ReachController c(arm.f(), arm.J(), 4, o);
+  c.set_target(arm.forward(Arm::mid()));
+  EXPECT_FALSE(c.tick(Arm::mid()).moved);
+  EXPECT_EQ(c.state(), ReachState::kConverged);
+}
+
 TEST(ReachController, RejectsANonFiniteTargetAndStaysIdle) {
   const Arm arm;
   ReachController c(arm.f(), arm.J(), 4, with_limits());
@@ -187,6 +221,12 @@ TEST(ReachController, AnUnreachableTargetEndsNotConvergedAfterMaxSteps) {
   EXPECT_EQ(ticks.size(), 50u);
   EXPECT_EQ(ticks.back().state, ReachState::kNotConverged);
   EXPECT_GT(ticks.back().distance, 300.0);
+  // deciding arrival on the next observation: the tick after the 50th step ends it, without a step
+  o.itga.confirm_arrival = true;
+  ReachController confirming(arm.f(), arm.J(), 4, o);
+  confirming.set_target(arm.shoulder + Eigen::Vector3d(0, 600, -300));
+  EXPECT_EQ(run(confirming, Arm::mid()).size(), 50u);
+  EXPECT_EQ(confirming.state(), ReachState::kNotConverged);
 }
 
 TEST(ReachController, PointingFollowsThePointPath) {
