@@ -10,6 +10,9 @@
 namespace nico::control {
 
 Eigen::VectorXd pinv_solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& dx, double damping) {
+  // Fewer joints than coordinates (joints pinned at their limits): JJᵀ is singular, and rounding can let its
+  // Cholesky factor "succeed" with a step of tens of degrees. J⁺ is then the least-squares inverse.
+  if (damping == 0.0 && J.cols() < J.rows()) return J.completeOrthogonalDecomposition().solve(dx);
   Eigen::MatrixXd JJt = J * J.transpose();
   JJt.diagonal().array() += damping * damping;
   const Eigen::LLT<Eigen::MatrixXd> llt(JJt);

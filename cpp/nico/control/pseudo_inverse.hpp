@@ -8,6 +8,7 @@ namespace nico::control {
 /// Δθ = J#Δx with J# = Jᵀ(JJᵀ + λ²I)⁻¹ (λ = damping; 0 is Eq. 5.7 exactly), by a Cholesky solve of JJᵀ + λ²I.
 /// If that fails (JJᵀ singular and λ = 0) the minimum-norm least-squares solution of JΔθ = Δx is returned
 /// (complete orthogonal decomposition), which is J#Δx in the limit; the result is always finite for finite input.
+/// With λ = 0 and fewer columns than rows (JJᵀ singular) it is that least-squares solution directly.
 /// A tiny λ (e.g. 1e-3 of the typical singular value) keeps steps bounded near a singular J at the cost of a
 /// slightly shorter Δθ along the weakest direction.
 Eigen::VectorXd pinv_solve(const Eigen::MatrixXd& J, const Eigen::VectorXd& dx, double damping = 0.0);

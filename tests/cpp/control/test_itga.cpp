@@ -41,6 +41,10 @@ TEST(PseudoInverse, MatchesTheExplicitFormulaAndTheSvd) {
   singular.row(2).setZero();
   EXPECT_TRUE(std::isinf(condition_number(singular)));
   EXPECT_TRUE(pinv_solve(singular, dx).allFinite());
+  // two joints left (the others pinned at their limits): the least-squares step, not Jᵀ(JJᵀ)⁻¹ of a singular JJᵀ
+  const Eigen::MatrixXd tall = J.leftCols(2);
+  const Eigen::VectorXd least_squares = (tall.transpose() * tall).ldlt().solve(tall.transpose() * dx);
+  EXPECT_LT((pinv_solve(tall, dx) - least_squares).norm(), 1e-10 * least_squares.norm());
 }
 
 TEST(Itga, ExactModelsConvergeToReachableTargets) {
