@@ -12,8 +12,9 @@ noise on the training targets), in one run:
     the best margin in hindsight, random centres, ridge (and spread) chosen by 5-fold cross-validation on the
     training set only, and scikit-learn's GaussianProcessRegressor ("ratio_to_gp" sums it up); the knee-margin
     fit is timed as a whole (every centre, the size-margin curve, the refit) beside the GP's.
-Times are minima over repeats (other processes share the two cores; the load average is recorded); numpy runs
-on one BLAS thread, like the C++.
+Times are minima over repeats (other processes share the two cores; the load average is recorded); the C++
+fits of every size are timed in interleaved rounds spread over seconds, so that a burst of load from elsewhere
+costs a round rather than a whole measurement; numpy runs on one BLAS thread, like the C++.
 Prints a table, then one JSON object as its last line.
 Usage: python bench/bench_rbfn.py [--noise 1.0] [--repeats 20] [--no-gp]
 """
@@ -140,6 +141,30 @@ def on_one_cpu(fn):
         os.sched_setaffinity(0, cpus)
 
 
+def timed(fn):
+    """A call of fn that returns its wall time [s]."""
+
+    def call() -> float:
+        start = time.perf_counter()
+        fn()
+        return time.perf_counter() - start
+
+    return call
+
+
+def interleaved_best(calls: dict, rounds: int, pause_s: float = 0.1) -> dict:
+    """Fastest time of each of ``calls`` (callables returning their own time [s]) over ``rounds`` rounds that
+    call each once, ``pause_s`` apart, after one warm-up call each."""
+    for call in calls.values():
+        call()
+    best = dict.fromkeys(calls, float("inf"))
+    for _ in range(rounds):
+        for key, call in calls.items():
+            best[key] = min(best[key], call())
+        time.sleep(pause_s)
+    return best
+
+
 def rmse(F: np.ndarray, Y: np.ndarray) -> float:
     return float(np.sqrt(((F - Y) ** 2).sum(1).mean()))
 
@@ -170,12 +195,16 @@ def main() -> None:
         f"{'centres':>8} {'C++ ms':>9} {'1 CPU ms':>9} {'numpy ms':>10} {'speedup':>8} {'np-incr ms':>11} "
         f"{'speedup':>8}"
     )
-    for m in (100, 150, 200, 300):
+    sizes = (100, 150, 200, 300)
+    calls = {}
+    for m in sizes:
+        fit_m = timed(lambda m=m: Rbfn.fit_ols(X, Y, SPREAD, 0.0, max_centers=m))
+        calls[m, "cpp"] = fit_m
+        calls[m, "one_cpu"] = lambda fit_m=fit_m: on_one_cpu(fit_m)
+    cpp_times = interleaved_best(calls, args.repeats)
+    for m in sizes:
         net = Rbfn.fit_ols(X, Y, SPREAD, 0.0, max_centers=m)
-        t_cpp = best_time(lambda m=m: Rbfn.fit_ols(X, Y, SPREAD, 0.0, max_centers=m), args.repeats)
-        t_one = on_one_cpu(
-            lambda m=m: best_time(lambda: Rbfn.fit_ols(X, Y, SPREAD, 0.0, max_centers=m), args.repeats)
-        )
+        t_cpp, t_one = cpp_times[m, "cpp"], cpp_times[m, "one_cpu"]
         t_np = best_time(lambda m=m: numpy_ols(X, Y, SPREAD, m, refit=True), 1 if m > 150 else 2)
         t_inc = best_time(lambda m=m: numpy_ols(X, Y, SPREAD, m, refit=False), 3)
         same = numpy_ols(X, Y, SPREAD, m, refit=False) == list(net.selected)

@@ -105,10 +105,12 @@ def reach(
     max_steps: int = 300,
     redistribute_at_limits: bool = True,
     confirm_arrival: bool = False,
+    max_joint_step: float = 0.0,
 ) -> control.ReachResult:
     """One ITGA reach from the mid-range posture. A joint the step would push past its limit is held there
     and the others take up the rest of the step (``redistribute_at_limits``, beyond Table 4.1's plain
-    clamp, which let one of 100 targets stall 87 mm short). ``confirm_arrival``: see :func:`nico.itga`."""
+    clamp, which let one of 100 targets stall 87 mm short). ``confirm_arrival``, ``max_joint_step``: see
+    :func:`nico.itga`."""
     forward, jacobian = variant_functions(variant, net, arm)
     return control.itga(
         forward,
@@ -122,6 +124,7 @@ def reach(
         tolerance=tolerance,
         redistribute_at_limits=redistribute_at_limits,
         confirm_arrival=confirm_arrival,
+        max_joint_step=max_joint_step,
     )
 
 
