@@ -45,6 +45,10 @@ void usage(std::ostream& out) {
          "  --step-size MM        Cartesian step bound per tick [mm] (default 10)\n"
          "  --max-steps N         steps before a reach ends NOT_CONVERGED (default 300)\n"
          "  --damping L           damping of the pseudo-inverse [mm/deg] (default 0: Table 4.1 exactly)\n"
+         "  --max-joint-step DEG  scale a step down until no joint moves more than this per tick; such a step\n"
+         "                        is no arrival (default 0: unbounded, Table 4.1; nico reach's fine phase: 20)\n"
+         "  --confirm-arrival     end a reach only when the hand after the full step (seen, or predicted) lies\n"
+         "                        within a step of the target, decided on the next tick (default: off)\n"
          "  --point               point at targets out of reach (drop the elbow columns when kappa(J) is high)\n"
          "  --kappa-threshold K   condition number above which pointing truncates J (default 30)\n"
          "  --stereo-rig PATH     stereo rig YAML: find the hand ball in NICO_STEREO pairs (visual feedback)\n"
@@ -130,6 +134,10 @@ int main(int argc, char** argv) {
         itga.max_steps = std::stoi(argv[++i]);
       } else if (arg == "--damping" && has_value) {
         itga.damping = std::stod(argv[++i]);
+      } else if (arg == "--max-joint-step" && has_value) {
+        itga.max_joint_step = std::stod(argv[++i]);
+      } else if (arg == "--confirm-arrival") {
+        itga.confirm_arrival = true;
       } else if (arg == "--point") {
         pointing = true;
       } else if (arg == "--kappa-threshold" && has_value) {

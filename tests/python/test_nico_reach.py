@@ -94,6 +94,8 @@ def test_help_names_every_option():
         "--json",
         "--stereo-rig",
         "--point",
+        "--max-joint-step",
+        "--confirm-arrival",
     ):
         assert option in out.stdout
 
@@ -130,6 +132,13 @@ def test_bad_arguments_and_a_corrupt_model_fail_clearly(tmp_path, model_file):
         timeout=10,
     )
     assert out.returncode == 1 and "6 -> 3" in out.stderr, out.stderr
+    out = subprocess.run(
+        [BIN / "nico-reach", "--model", model_file, "--max-joint-step", "-1", "--lcm-url", "memq://"],
+        capture_output=True,
+        text=True,
+        timeout=10,
+    )
+    assert out.returncode != 0 and "max_joint_step" in out.stderr, out.stderr
 
 
 def test_runs_alone_and_reports_json(model_file):
