@@ -35,21 +35,10 @@ for _var in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
 import numpy as np  # noqa: E402
 from nico._core import build_info  # noqa: E402
 from nico.learning import Rbfn, knee_margin  # noqa: E402
+from nico.model_selection import RIDGES, fit_cross_validated  # noqa: E402
+from nico.model_selection import SPREADS as CV_SPREADS  # noqa: E402
 
 SPREAD = 130.0  # degrees, thesis §4.2.2
-RIDGES = (
-    0.0,
-    1e-10,
-    3e-10,
-    1e-9,
-    3e-9,
-    1e-8,
-    3e-8,
-    1e-7,
-    3e-7,
-    1e-6,
-)  # the ridge grid cross-validation searches
-CV_SPREADS = (100.0, 115.0, 130.0, 145.0, 160.0)  # degrees
 LIMITS = np.array([[-60, 90], [-20, 90], [-60, 60], [0, 120], [-70, 70], [-40, 40]], dtype=float)  # degrees
 LINKS = (150.0, 130.0, 60.0)  # upper arm, forearm, hand [mm]
 
@@ -293,40 +282,24 @@ def main() -> None:
                 "heldout_rmse_mm": round(n_all.rmse(Xt, Yt), 3),
             }
     acc["rbfn_ols_all_centres_grid"] = grid
-    folds = np.array_split(np.random.default_rng(0).permutation(len(X)), 5)
 
-    def cv_rmse(spread: float, lam: float, margin: float = 0.0) -> float:
-        """5-fold cross-validated RMSE on the (noisy) training targets."""
-        err = 0.0
-        for f in folds:
-            train = np.setdiff1d(np.arange(len(X)), f)
-            n = Rbfn.fit_ols(X[train], Y[train], spread, margin, ridge=lam)
-            err += ((n.predict(X[f]) - Y[f]) ** 2).sum()
-        return float(np.sqrt(err / len(X)))
-
-    def cv_entry(spreads, margin_of, name: str, note: str) -> None:
-        """The (spread, ridge) of least CV error over the grid, refitted on the whole training set."""
-        scores = {(sp, lam): cv_rmse(sp, lam, margin_of(sp)) for sp in spreads for lam in RIDGES}
-        sp, lam = min(scores, key=scores.get)
-        net = Rbfn.fit_ols(X, Y, sp, margin_of(sp), ridge=lam)
+    def cv_entry(spreads, margin: float, name: str, note: str) -> None:
+        """The (spread, ridge) of least 5-fold CV error over the grid, refitted on the whole training set."""
+        cv = fit_cross_validated(X, Y, spreads, RIDGES, margin)
         acc[name] = {
             "chosen_by": note,
-            "spread": sp,
-            "ridge": lam,
-            "margin_mm": round(margin_of(sp), 3),
-            "centres": net.num_centers,
-            "cv_rmse_mm": round(scores[(sp, lam)], 3),
-            "cv_rmse_mm_without_ridge": round(scores[(sp, 0.0)], 3),
-            "heldout_rmse_mm": round(net.rmse(Xt, Yt), 3),
+            "spread": cv.spread,
+            "ridge": cv.ridge,
+            "margin_mm": round(margin, 3),
+            "centres": cv.net.num_centers,
+            "cv_rmse_mm": round(cv.cv_rmse, 3),
+            "cv_rmse_mm_without_ridge": round(cv.scores[cv.spread, 0.0], 3),
+            "heldout_rmse_mm": round(cv.net.rmse(Xt, Yt), 3),
         }
 
-    cv_entry(
-        (SPREAD,), lambda sp: ols_knee.margin, "rbfn_ols_knee_ridge_cv", "ridge by 5-fold CV, knee margin"
-    )
-    cv_entry((SPREAD,), lambda sp: 0.0, "rbfn_ols_all_centres_ridge_cv", "ridge by 5-fold CV, every centre")
-    cv_entry(
-        CV_SPREADS, lambda sp: 0.0, "rbfn_ols_all_centres_cv", "spread and ridge by 5-fold CV, every centre"
-    )
+    cv_entry((SPREAD,), ols_knee.margin, "rbfn_ols_knee_ridge_cv", "ridge by 5-fold CV, knee margin")
+    cv_entry((SPREAD,), 0.0, "rbfn_ols_all_centres_ridge_cv", "ridge by 5-fold CV, every centre")
+    cv_entry(CV_SPREADS, 0.0, "rbfn_ols_all_centres_cv", "spread and ridge by 5-fold CV, every centre")
     for spread in (100.0, 160.0):
         f = Rbfn.fit_ols(X, Y, spread, 0.0)
         s = f.sizes_for_margins(margins)

@@ -14,6 +14,8 @@ from nico.cli_reaching import _results_folder
 from nico.experiments import EXPERIMENTS
 
 NAMES = ", ".join(EXPERIMENTS)
+#: Runs of one experiment whose --json line is its headline numbers under the issue's names.
+SUMMARIES = {"reach-summary": "reaching"}
 
 
 def _describe(workers: int | None, dask_scheduler: str | None) -> str:
@@ -26,7 +28,11 @@ def _describe(workers: int | None, dask_scheduler: str | None) -> str:
 
 @app.command()
 def experiment(
-    name: str = typer.Argument("all", help=f"Experiment to run: all, or one of {NAMES}."),
+    name: str = typer.Argument(
+        "all",
+        help=f"Experiment to run: all, or one of {NAMES}; or reach-summary (reaching, with its headline "
+        "numbers as the --json line).",
+    ),
     out: str = typer.Option(None, help="Run folder (default: results/experiment-<UTC timestamp>/)."),
     workers: int = typer.Option(
         None, help="Worker processes of the local pool (default: one per core; 1: serial)."
@@ -52,11 +58,11 @@ def experiment(
     from nico import sweeps
     from nico.experiments import Context, reproduction, run_experiments
 
-    names = list(EXPERIMENTS) if name == "all" else [name]
+    names = list(EXPERIMENTS) if name == "all" else [SUMMARIES.get(name, name)]
     if names[0] not in EXPERIMENTS:
-        raise typer.BadParameter(f"unknown experiment '{name}'; all, or one of {NAMES}")
+        raise typer.BadParameter(f"unknown experiment '{name}'; all, reach-summary, or one of {NAMES}")
     console = Console(stderr=True)
-    folder = _results_folder(out, "experiment")
+    folder = _results_folder(out, "experiment" if name == "all" else name)
     start = time.perf_counter()
     load = os.getloadavg()[0]
     try:
@@ -102,7 +108,11 @@ def experiment(
         )
         console.print(f"{experiment_name:16s} {e['wall_s']:6.1f} s  {verdict}")
     console.print(f"wrote {paths['markdown']} ({summary['wall_s']:.0f} s)")
-    if as_json:
+    if as_json and name in SUMMARIES:
+        from nico.experiments.reaching import headline
+
+        emit_json({**headline(results[names[0]]["metrics"]), "out": str(folder)})
+    elif as_json:
         emit_json({**summary, "reproduction": str(paths["markdown"]), "experiments": results})
     if any("error" in e for e in results.values()):
         raise typer.Exit(1)

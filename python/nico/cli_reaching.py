@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import datetime
+import os
 from pathlib import Path
 
 import typer
@@ -15,10 +16,18 @@ PERCEPTION_HELP = (
 
 
 def _results_folder(out: str | None, command: str) -> Path:
+    """``out``, else a new ``results/<command>-<UTC timestamp>/``, which ``results/<command>-latest`` then
+    links to."""
     if out is not None:
         return Path(out)
     stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%SZ")
-    return Path("results") / f"{command}-{stamp}"
+    folder = Path("results") / f"{command}-{stamp}"
+    folder.mkdir(parents=True, exist_ok=True)
+    latest = folder.with_name(f"{command}-latest")
+    staged = latest.with_name(f".{latest.name}.{os.getpid()}")
+    staged.symlink_to(folder.name)
+    staged.replace(latest)  # atomic: a reader never finds the link missing
+    return folder
 
 
 def run_babbling(config, console, label: str):

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
-from nico import adult_pointing, control, reachability, reaching, vision
+from nico import adult_pointing, control, model_selection, reachability, reaching, vision
 from nico.babbling import BabbleDataset
 from nico.figures import pyplot, save_figure
 from nico.kinematics import ArmKinematics
@@ -159,6 +159,8 @@ def run(
     say("training the forward model (knee margin)")
     model = reaching.train_forward_model(dataset.theta_deg, dataset.x_mm, config.spread)
     tests, paths = reach_tests(model, width, config, say)
+    say("blind ITGA with the cross-validated model")
+    tests["cross_validated_model"] = cross_validated_blind(dataset, width, config)
     say("pointing at out-of-reach targets")
     tests["pointing"] = pointing_tests(model, config)
     say("reachable-or-not classifier")
@@ -187,6 +189,24 @@ def run(
     return {"metrics": metrics, "model": model, "paths": paths, "neck": neck}
 
 
+def cross_validated_blind(dataset: BabbleDataset, width: int, config: ReachConfig) -> dict:
+    """Beyond the thesis: blind ITGA(f~, J~) as in Fig. 4.8, on a forward model with every centre and its
+    spread and ridge chosen by 5-fold cross-validation on the babbling samples (nico.model_selection)."""
+    cv = model_selection.fit_cross_validated(dataset.theta_deg, dataset.x_mm)
+    arm = ArmKinematics()
+    rig = vision.peripheral_rig_from_model(width, width * 3 // 4)
+    targets, _ = reaching.visible_targets(arm, rig, config.targets, np.random.default_rng(config.seed))
+    steps = config.max_steps(config.step_size)
+    results = [reaching.reach(cv.net, arm, t, "f~J~", config.step_size, max_steps=steps) for t in targets]
+    return {
+        **_summary(reaching.final_errors(arm, results, targets)),
+        "hidden_units": cv.net.num_centers,
+        "spread": cv.spread,
+        "ridge": cv.ridge,
+        "cv_rmse_mm": cv.cv_rmse,
+    }
+
+
 def model_metrics(model: reaching.ForwardModel, dataset: BabbleDataset) -> dict:
     return {
         "samples": len(dataset),
@@ -207,6 +227,8 @@ def headline_metrics(tests: dict, config: ReachConfig) -> dict:
         out["blind_fraction_below_5mm"] = blind["fraction_below_5mm"]
         out["fJ_step2_mean_error_mm"] = tests[f"fJ~_step{config.small_step:g}"]["mean_mm"]
         out["feedback_640_mean_error_mm"] = tests["protocol_4_3_feedback"]["mean_mm"]
+    if "cross_validated_model" in tests:
+        out["blind_cv_model_mean_error_mm"] = tests["cross_validated_model"]["mean_mm"]
     if "pointing" in tests:
         out["pointing_max_angle_deg"] = tests["pointing"]["blind"]["max_deg"]
         out["pointing_feedback_max_angle_deg"] = tests["pointing"]["feedback"]["max_deg"]

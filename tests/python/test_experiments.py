@@ -13,8 +13,10 @@ from nico.sweeps import SerialExecutor
 NICO = str(Path(sys.executable).parent / "nico")
 
 
-def nico_experiment(*args, timeout=600):
-    return subprocess.run([NICO, "experiment", *args], capture_output=True, text=True, timeout=timeout)
+def nico_experiment(*args, timeout=600, cwd=None):
+    return subprocess.run(
+        [NICO, "experiment", *args], capture_output=True, text=True, timeout=timeout, cwd=cwd
+    )
 
 
 def test_thesis_numbers_are_looked_up_by_their_key():
@@ -42,6 +44,17 @@ def test_one_experiment_from_the_command_line(tmp_path):
     markdown = Path(result["reproduction"]).read_text()
     assert "stereo perception error at 640x480" in markdown
     assert (tmp_path / "perception" / "perception_error.png").is_file()
+
+
+def test_without_out_a_run_gets_a_timestamped_folder_and_a_latest_link(tmp_path):
+    for _ in range(2):
+        out = nico_experiment("perception", "--quick", "--workers", "1", "--json", cwd=tmp_path)
+        assert out.returncode == 0, out.stderr
+    runs = sorted(p for p in (tmp_path / "results").iterdir() if not p.is_symlink())
+    assert len(runs) == 2 and all(p.name.startswith("perception-2") for p in runs)
+    latest = tmp_path / "results" / "perception-latest"
+    assert latest.is_symlink() and latest.resolve() == runs[-1].resolve()
+    assert (latest / "perception" / "metrics.json").is_file()
 
 
 def test_unknown_experiments_and_unreachable_schedulers_fail_clearly(tmp_path):
@@ -99,3 +112,13 @@ def test_every_experiment_runs_quick(tmp_path):
         assert f"## `{name}`" in markdown
         for figure in e["figures"]:
             assert (tmp_path / figure).is_file()
+    # reach-summary: the reaching experiment again (on the babbling saved above), its headline as the JSON
+    out = nico_experiment("reach-summary", "--quick", "--workers", "1", "--out", str(tmp_path), "--json")
+    assert out.returncode == 0, out.stderr
+    summary = json.loads(out.stdout.strip().splitlines()[-1])
+    metrics = result["experiments"]["reaching"]["metrics"]
+    assert summary["blind_mean_mm"] == pytest.approx(metrics["blind_mean_error_mm"])
+    for key in ("blind_frac_below_5mm", "fJ_step2_mean_mm", "feedback_mean_mm", "neck_blind_mean_mm"):
+        assert 0.0 <= summary[key] < 100.0, key
+    assert summary["neck_curvature"] > 0.0 and summary["pointing_max_angle_deg"] >= 0.0
+    assert summary["samples"] == 150

@@ -20,6 +20,25 @@ def prefetch(ctx: Context) -> None:
     ctx.dataset(_babble_config(ctx, True))
 
 
+def headline(metrics: dict) -> dict:
+    """`nico experiment reach-summary`'s numbers, under the names scripts rely on, from run()'s metrics."""
+    names = {
+        "blind_mean_mm": "blind_mean_error_mm",
+        "blind_frac_below_5mm": "blind_fraction_below_5mm",
+        "fJ_step2_mean_mm": "fJ_step2_mean_error_mm",
+        "feedback_mean_mm": "feedback_640_mean_error_mm",
+        "neck_blind_mean_mm": "neck_blind_mean_error_mm",
+        "neck_curvature": "neck_feedback_curvature",
+        "blind_cv_model_mean_mm": "blind_cv_model_mean_error_mm",
+        "pointing_max_angle_deg": "pointing_max_angle_deg",
+        "pointing_fraction_within_3deg": "pointing_fraction_within_3deg",
+        "samples": "samples",
+        "hidden_units": "hidden_units",
+        "margin_mm": "margin_mm",
+    }
+    return {short: metrics[long] for short, long in names.items() if long in metrics}
+
+
 def run(ctx: Context) -> Outcome:
     prefetch(ctx)
     config = reach_experiment.ReachConfig(
@@ -33,6 +52,7 @@ def run(ctx: Context) -> Outcome:
     m = result["metrics"]
     t = m["tests"]
     blind = t[f"f~J~_step{config.step_size:g}"]
+    cv = t["cross_validated_model"]
     pointing = t["pointing"]["blind"]
     unaimed = t["pointing"]["blind_unaimed"]
     babbling = f"{len(base)} samples, {base.config['perception']} perception at {base.config['width']} px"
@@ -53,6 +73,16 @@ def run(ctx: Context) -> Outcome:
             blind["mean_mm"] < 5.0,
             f"{blind['fraction_below_5mm']:.0%} below 5 mm, max {blind['max_mm']:.1f} mm; rendered babbling "
             "adds the blob-centroid error the analytic simulation (itga_resolution) leaves out",
+        ),
+        Row(
+            "Fig. 4.8",
+            "blind ITGA(f~,J~), every centre, spread and ridge by cross-validation: mean error [mm]",
+            cv["mean_mm"],
+            f"< {thesis('fig4_8_itga_320.blind_errors_mostly_below_mm'):g}",
+            cv["mean_mm"] < 5.0,
+            f"beyond the thesis (nico.model_selection): {cv['hidden_units']} centres, spread "
+            f"{cv['spread']:g}, ridge {cv['ridge']:g} by 5-fold CV on the babbling samples; "
+            f"{cv['fraction_below_5mm']:.0%} below 5 mm, max {cv['max_mm']:.1f} mm",
         ),
         Row(
             "§4.3",
