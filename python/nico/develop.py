@@ -239,7 +239,7 @@ class Development:
     def _point(self) -> dict:
         self.say("point", "pointing at out-of-reach targets")
         config = self._reach_config()
-        pointing = reach_experiment.pointing_tests(self._forward_model(), config)
+        pointing, _ = reach_experiment.pointing_tests(self._forward_model(), config)
         self.say("point", "learning which targets are within reach")
         width = int(self._dataset().config["width"])
         tests = {

@@ -95,7 +95,7 @@ def reach_tests(
     return tests, paths
 
 
-def pointing_tests(model: reaching.ForwardModel, config: ReachConfig) -> dict:
+def pointing_tests(model: reaching.ForwardModel, config: ReachConfig) -> tuple[dict, dict]:
     """§5.2: the final angle to the shoulder-target line at out-of-reach targets, blind and with feedback
     (aimed with the shoulder estimated from f̃), and blind as Eq. 5.9 has it ("blind_unaimed")."""
     arm = ArmKinematics()
@@ -104,7 +104,7 @@ def pointing_tests(model: reaching.ForwardModel, config: ReachConfig) -> dict:
         arm, fine_rig, config.pointing_targets, np.random.default_rng(config.seed + 1)
     )
     shoulder = reaching.shoulder_estimate(model.net)
-    pointing = {}
+    pointing, paths = {}, {}
     runs = (
         ("blind", None, True),
         ("feedback", reaching.analytic_feedback(arm, fine_rig), True),
@@ -118,6 +118,7 @@ def pointing_tests(model: reaching.ForwardModel, config: ReachConfig) -> dict:
             **_angle_summary(angles),
             "median_steps": float(np.median([r.steps for r in results])),
         }
+        paths[name] = [(np.array([arm(q) for q in r.path]), t) for r, t in zip(results, far, strict=True)]
     adult = [
         adult_pointing.adult_point(model.net, model.net.jacobian, arm.mid_range_deg, t, arm.limits_deg)
         for t in far
@@ -134,7 +135,7 @@ def pointing_tests(model: reaching.ForwardModel, config: ReachConfig) -> dict:
         "median_steps": float(np.median([a.steps for a in adult])),
         "median_elbow_deg": float(np.median([a.theta[adult_pointing.ELBOW_COLUMN] for a in adult])),
     }
-    return pointing
+    return pointing, paths
 
 
 def _angle_summary(angles_deg) -> dict:
@@ -162,7 +163,7 @@ def run(
     say("blind ITGA with the cross-validated model")
     tests["cross_validated_model"] = cross_validated_blind(dataset, width, config)
     say("pointing at out-of-reach targets")
-    tests["pointing"] = pointing_tests(model, config)
+    tests["pointing"], pointing_paths = pointing_tests(model, config)
     say("reachable-or-not classifier")
     tests["reachability"] = reachability.evaluate(
         model.net,
@@ -186,7 +187,13 @@ def run(
     if neck is not None:
         metrics["neck_blind_mean_error_mm"] = neck["metrics"]["blind"]["mean_mm"]
         metrics["neck_feedback_curvature"] = neck["metrics"]["feedback_curvature_median"]
-    return {"metrics": metrics, "model": model, "paths": paths, "neck": neck}
+    return {
+        "metrics": metrics,
+        "model": model,
+        "paths": paths,
+        "neck": neck,
+        "pointing_paths": pointing_paths,
+    }
 
 
 def cross_validated_blind(dataset: BabbleDataset, width: int, config: ReachConfig) -> dict:
@@ -353,10 +360,43 @@ def neck_figure(neck: dict, path: Path) -> Path:
     return save_figure(fig, path)
 
 
+def pointing_figure(paths: dict, shoulder: np.ndarray, path: Path) -> Path:
+    """Figs. 5.8/5.9: the angle between the arm line and the shoulder-target line along every pointing
+    movement, aimed and as Eq. 5.9 has it, and the first movement's hand path about that line."""
+    plt = pyplot()
+    fig, (ax_angle, ax_path) = plt.subplots(1, 2, figsize=(10, 3.8))
+    styles = {"blind_unaimed": ("0.55", "Eq. 5.9"), "blind": ("C0", "aimed at the shoulder f~ implies")}
+    for name, (color, label) in styles.items():
+        for i, (hand, target) in enumerate(paths[name]):
+            angles = [control.pointing_angle(shoulder, h, target) for h in hand]
+            ax_angle.plot(angles, color=color, lw=0.8, label=label if i == 0 else None)
+        hand, target = paths[name][0]
+        axis = (target - shoulder) / np.linalg.norm(target - shoulder)
+        along = (hand - shoulder) @ axis
+        across = np.linalg.norm((hand - shoulder) - np.outer(along, axis), axis=1)
+        ax_path.plot(along, across, color=color, label=label)
+        ax_path.plot(along[-1], across[-1], "o", color=color)
+    ax_angle.axhline(3.0, color="r", ls=":", lw=1, label="3°")
+    ax_angle.set(xlabel="step", ylabel="arm line to target line [deg]", title="Pointing (Figs. 5.8/5.9)")
+    ax_angle.set_yscale("log")
+    ax_angle.legend(fontsize=8)
+    ax_path.axhline(0.0, color="k", lw=1, label="shoulder-target line")
+    ax_path.set(
+        xlabel="along the shoulder-target line [mm]",
+        ylabel="hand's distance from it [mm]",
+        title="The first target's hand path",
+    )
+    ax_path.legend(fontsize=8)
+    return save_figure(fig, path)
+
+
 def _figures(result: dict, folder: Path) -> dict[str, Path]:
     out = {
         "fig_knee": knee_figure(result["model"], folder / "knee.png"),
         "fig_errors": errors_figure(result["metrics"]["tests"], folder / "reach_errors.png"),
+        "fig_pointing": pointing_figure(
+            result["pointing_paths"], ArmKinematics().shoulder_mm(), folder / "pointing.png"
+        ),
     }
     if result["neck"] is not None:
         out["fig_neck_paths"] = neck_figure(result["neck"], folder / "neck_paths.png")
