@@ -41,6 +41,8 @@ def test_one_experiment_from_the_command_line(tmp_path):
     assert rows[0]["ok"] is True  # the error grows as the resolution falls
     metrics = json.loads((tmp_path / "perception" / "metrics.json").read_text())
     assert metrics["resolutions"]["80x60"]["mean_mm"] == rows[0]["ours"]
+    assert metrics["thesis_comparison"] == rows  # the thesis's numbers beside ours in the file itself
+    assert metrics["run"] == {"experiment": "perception", "quick": True, "seed": 0}
     markdown = Path(result["reproduction"]).read_text()
     assert "stereo perception error at 640x480" in markdown
     assert (tmp_path / "perception" / "perception_error.png").is_file()

@@ -152,14 +152,18 @@ def run_experiments(names: list[str], ctx: Context) -> dict[str, dict]:
             results[name] |= {"metrics": {}, "rows": [], "figures": []}
             continue
         wall = time.perf_counter() - start
+        rows = [dataclasses.asdict(r) | {"deviation": r.deviation} for r in outcome.rows]
+        # the metrics file stands alone: the thesis's numbers beside ours, and the run's settings
+        settings = {"experiment": name, "quick": ctx.quick, "seed": ctx.seed}
+        record = {**outcome.metrics, "wall_s": wall, "thesis_comparison": rows, "run": settings}
         (ctx.folder(name) / "metrics.json").write_text(
-            json.dumps({**outcome.metrics, "wall_s": wall}, indent=2, sort_keys=True, default=float) + "\n"
+            json.dumps(record, indent=2, sort_keys=True, default=float) + "\n"
         )
         results[name] = {
             "title": EXPERIMENTS[name],
             "wall_s": wall,
             "metrics": outcome.metrics,
-            "rows": [dataclasses.asdict(r) | {"deviation": r.deviation} for r in outcome.rows],
+            "rows": rows,
             "figures": [str(p.relative_to(ctx.out)) for p in outcome.figures],
         }
     return results
