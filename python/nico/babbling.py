@@ -43,7 +43,8 @@ class BabbleConfig:
     width: int = 320  #: camera resolution [px]; the height follows at 4:3
     perception: str = "rendered"  #: "rendered" or "analytic"
     neck: bool = False  #: move the neck joints too (§5.1)
-    #: Neck postures are uniform within ± this share of each neck joint's range about the start posture.
+    #: Neck postures are uniform in a window this share of each neck joint's range wide, centred on the start
+    #: posture (0.1: ±5 % of the range).
     neck_range: float = 0.1
     scene: str = "reach"
     #: Posture babbling starts from (after calibrating at power-on's "home"): the head looks at the arm's

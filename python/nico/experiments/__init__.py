@@ -73,6 +73,8 @@ class Context:
         """A babbling dataset as a future: ``out/babble/<name>.npz`` if an earlier run saved it, else
         babbled on the executor (submitted once per run; experiments asking for the same config share it)."""
         kind = "neck" if config.neck else "head_fixed"
+        if config.neck and config.neck_range != BabbleConfig().neck_range:
+            kind += f"_range{config.neck_range:g}"
         name = f"{config.perception}_{config.width}_{kind}_{config.samples}_seed{config.seed}"
         if name not in self._datasets:
             path = self.out / "babble" / f"{name}.npz"
@@ -98,6 +100,7 @@ def _registry() -> dict:
         cameras,
         encoders,
         itga_resolution,
+        neck,
         perception,
         rbfn,
         reaching,
@@ -110,6 +113,7 @@ def _registry() -> dict:
         "rbfn": rbfn,
         "itga_resolution": itga_resolution,
         "reaching": reaching,
+        "neck": neck,
         "attention": attention,
         "attend": attend,
     }
@@ -123,6 +127,7 @@ EXPERIMENTS = {
     "rbfn": "Figs. 4.3–4.7 RBFN spread, margin, hidden-layer size, knee, random centres",
     "itga_resolution": "Figs. 4.8–4.10 ITGA variants at 320x240 and 80x60 (simulated stereo error)",
     "reaching": "§4.3, §5.1 (Fig. 5.4), §5.2 (Fig. 5.9) on rendered babbling: reaching, neck, pointing",
+    "neck": "§5.1 Figs. 5.3, 5.5, 5.6: eye and hand ranges, the neck's range and the step size bend the path",
     "attention": "§6.3.2, Figs. 6.7 and 6.9, Table 6.1: joint attention with five simulated caregivers",
     "attend": "§6.3 on the simulated robot, Figs. 6.6 and 6.8: the mixed protocol, every frame rendered",
 }

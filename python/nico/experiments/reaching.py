@@ -100,7 +100,7 @@ def run(ctx: Context) -> Outcome:
             thesis("sec5_1_neck.blind_mean_error_mm_approx"),
             m["neck_blind_mean_error_mm"] > blind["mean_mm"],
             "the claim checked: larger than with the head fixed; ours is smaller than the thesis's 20 mm "
-            "since the neck babbles within ±10 % of each neck joint's range and the simulated gyro "
+            "since the neck babbles within ±5 % of each neck joint's range and the simulated gyro "
             f"drifts little ({t['neck']['gyro_rotation_error_deg_mean']:.2f}° mean rotation error)",
         ),
         Row(

@@ -1,0 +1,38 @@
+"""The §5.1 neck experiment (Figs. 5.3, 5.5, 5.6) in quick mode, in this process."""
+
+import math
+
+import numpy as np
+from nico.experiments import Context, neck
+from nico.sweeps import SerialExecutor
+
+
+def test_the_neck_experiment_runs_quick(tmp_path):
+    with SerialExecutor() as executor:
+        outcome = neck.run(Context(tmp_path, executor, quick=True, seed=0))
+    m = outcome.metrics
+    names = [
+        "fig5_3_hand_over_eye_sd",
+        "fig5_3_hand_over_eye_sd_full_neck_range",
+        "fig5_5_curvature_median_normal",
+        "fig5_5_curvature_median_enlarged",
+        *(f"fig5_6_curvature_median_step{s:g}" for s in neck.LARGER_STEPS_MM),
+    ]
+    for name in names:
+        assert math.isfinite(m[name]), name
+    for summary in m["reaches"].values():
+        assert all(math.isfinite(v) for v in summary.values())
+    # The hand ranges far wider than the eye the neck carries: a property of the robot's geometry.
+    assert m["fig5_3_hand_over_eye_sd"] > 1.5
+    assert {r.figure for r in outcome.rows} == {"Fig. 5.3", "Fig. 5.5", "Fig. 5.6"}
+    assert all(isinstance(r.ours, float) and np.isfinite(r.ours) for r in outcome.rows)
+    assert len(outcome.figures) == 3
+    for figure in outcome.figures:
+        assert figure.is_file() and figure.parent == tmp_path / "neck"
+
+
+def test_the_eye_moves_with_the_neck_range():
+    rng = np.random.default_rng(0)
+    narrow_eye, hand = neck.eye_and_hand_positions(0.1, 200, rng)
+    wide_eye, _ = neck.eye_and_hand_positions(1.0, 200, rng)
+    assert neck.spread_mm(narrow_eye) < neck.spread_mm(wide_eye) < neck.spread_mm(hand)
