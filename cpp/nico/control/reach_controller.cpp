@@ -151,7 +151,7 @@ ReachTick ReachController::tick(const Eigen::VectorXd& theta_deg,
     if (decides_on_observation()) {
       alpha_to_confirm_ = step.alpha;
       state_ = ReachState::kReaching;
-    } else if (options_.pointing ? step.alpha == 1.0 : itga_done(o, step.alpha, last_.distance)) {
+    } else if (step.alpha == 1.0) {  // Table 4.1's stop (the tolerance and confirm_arrival wait for a tick)
       finish(ReachState::kConverged);
     } else if (steps_ >= o.max_steps) {
       finish(ReachState::kNotConverged);

@@ -290,8 +290,8 @@ def run(ctx: Context) -> Outcome:
             enlarged_c,
             "more curved than with the normal range",
             enlarged_c > normal_c and metrics["fig5_5_more_curved"]["sign_test_p"] < 0.05,
-            f"{_paired_note(metrics['fig5_5_more_curved'])}; the models are babbled with different seeds "
-            "(the datasets' names leave the neck range out)",
+            f"{_paired_note(metrics['fig5_5_more_curved'])}; both models babbled with the same seed (the "
+            "same arm postures), only the neck's range differs",
         ),
     ]
     base = summaries[f"normal_step{STEP_MM:g}"]

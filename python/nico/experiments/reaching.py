@@ -139,5 +139,5 @@ def run(ctx: Context) -> Outcome:
             "targets reached within a fixed number of steps, held-out test set",
         ),
     ]
-    figures = [files[k] for k in ("fig_knee", "fig_errors", "fig_neck_paths") if k in files]
+    figures = [files[k] for k in ("fig_knee", "fig_errors", "fig_neck_paths", "fig_pointing") if k in files]
     return Outcome(m, rows, figures)
