@@ -56,6 +56,10 @@ Eigen::Vector3d observe(const ForwardFn& forward, const FeedbackFn& feedback, co
       return *seen;
     }
   }
+  return predict(forward, theta);
+}
+
+Eigen::Vector3d predict(const ForwardFn& forward, const Eigen::VectorXd& theta) {
   const Eigen::Vector3d x = forward(theta);
   if (!x.allFinite()) throw std::runtime_error("itga: the forward model returned a non-finite position");
   return x;

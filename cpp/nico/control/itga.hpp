@@ -89,6 +89,8 @@ void check_inputs(const Eigen::VectorXd& theta_start, const Eigen::Vector3d& tar
                   const JointLimits& limits);
 /// θ clamped into the limits (unchanged where they are empty).
 Eigen::VectorXd clamp(const Eigen::VectorXd& theta, const JointLimits& limits);
+/// f(θ), checked to be finite (throws std::runtime_error).
+Eigen::Vector3d predict(const ForwardFn& forward, const Eigen::VectorXd& theta);
 /// x̃ at θ: the fed-back position when available (sets perceived), else f(θ); throws if non-finite.
 Eigen::Vector3d observe(const ForwardFn& forward, const FeedbackFn& feedback, const Eigen::VectorXd& theta,
                         bool& perceived);

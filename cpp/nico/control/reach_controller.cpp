@@ -7,13 +7,7 @@
 
 namespace nico::control {
 
-namespace {
-/// f̃(θ), checked to be finite (throws std::runtime_error).
-Eigen::Vector3d predict(const ForwardFn& forward, const Eigen::VectorXd& theta) {
-  bool perceived = false;
-  return detail::observe(forward, {}, theta, perceived);
-}
-}  // namespace
+using detail::predict;
 
 const char* to_string(ReachState state) {
   switch (state) {

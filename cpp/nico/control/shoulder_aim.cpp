@@ -13,11 +13,7 @@
 namespace nico::control {
 
 namespace {
-Eigen::Vector3d predict(const ForwardFn& forward, const Eigen::VectorXd& theta) {
-  const Eigen::Vector3d x = forward(theta);
-  if (!x.allFinite()) throw std::runtime_error("point: the forward model returned a non-finite position");
-  return x;
-}
+using detail::predict;
 
 double angle_rad(const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return std::atan2(a.cross(b).norm(), a.dot(b)); }
 

@@ -229,14 +229,12 @@ TEST(ReachController, AnUnreachableTargetEndsNotConvergedAfterMaxSteps) {
   EXPECT_EQ(confirming.state(), ReachState::kNotConverged);
 }
 
-TEST(ReachController, PointingFollowsThePointPath) {
-  const Arm arm;
-  PointOptions p;
-  p.limits = Arm::limits();
-  ReachControllerOptions o = with_limits();
-  o.pointing = TruncationOptions{};
-  std::mt19937 rng(27);
-  for (int k = 0; k < 8; ++k) {
+/// Out-of-reach targets 500 mm out along random near-straight arms: the controller ticks point()'s path and
+/// ends aligned (pointing, holding).
+void expect_pointing_paths(const Arm& arm, const PointOptions& p, const ReachControllerOptions& o, unsigned seed,
+                           int count) {
+  std::mt19937 rng(seed);
+  for (int k = 0; k < count; ++k) {
     const Eigen::VectorXd q =
         test::random_posture(rng, Eigen::Vector4d(-10, 10, -30, 0), Eigen::Vector4d(90, 70, 30, 0));
     const Eigen::Vector3d t = arm.shoulder + 500.0 * (arm.forward(q) - arm.shoulder).normalized();
@@ -247,9 +245,18 @@ TEST(ReachController, PointingFollowsThePointPath) {
     const auto ticks = run(c, Arm::mid());
     expect_same_path(ticks, r);
     EXPECT_EQ(ticks.back().state, ReachState::kPointing);
-    EXPECT_EQ(c.state(), ReachState::kPointing);  // aligned: pointing, holding
+    EXPECT_EQ(c.state(), ReachState::kPointing);
     EXPECT_FALSE(c.tick(r.theta).moved);
   }
+}
+
+TEST(ReachController, PointingFollowsThePointPath) {
+  const Arm arm;
+  PointOptions p;
+  p.limits = Arm::limits();
+  ReachControllerOptions o = with_limits();
+  o.pointing = TruncationOptions{};
+  expect_pointing_paths(arm, p, o, 27, 8);
   // a reachable target is reached as by point()
   const Eigen::Vector3d reachable = arm.forward(Eigen::Vector4d(40, 30, 10, 60));
   const ReachResult r = point(arm.f(), arm.J(), Arm::mid(), reachable, p);
@@ -270,19 +277,7 @@ TEST(ReachController, AimedPointingFollowsThePointPath) {
   o.itga.damping = 0.5;
   o.pointing = TruncationOptions{};
   o.pointing->shoulder_estimate = p.shoulder_estimate;
-  std::mt19937 rng(31);
-  for (int k = 0; k < 5; ++k) {
-    const Eigen::VectorXd q =
-        test::random_posture(rng, Eigen::Vector4d(-10, 10, -30, 0), Eigen::Vector4d(90, 70, 30, 0));
-    const Eigen::Vector3d t = arm.shoulder + 500.0 * (arm.forward(q) - arm.shoulder).normalized();
-    const ReachResult r = point(arm.f(), arm.J(), Arm::mid(), t, p);
-    ASSERT_EQ(r.stop_reason, "aligned");
-    ReachController c(arm.f(), arm.J(), 4, o);
-    c.set_target(t);
-    const auto ticks = run(c, Arm::mid());
-    expect_same_path(ticks, r);
-    EXPECT_EQ(c.state(), ReachState::kPointing);
-  }
+  expect_pointing_paths(arm, p, o, 31, 5);
 }
 
 TEST(ReachController, RejectsBadSettings) {
