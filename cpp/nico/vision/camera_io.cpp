@@ -15,8 +15,19 @@ constexpr const char* kDistortionComment =
     "Radial distortion on normalised coordinates, thesis Eq. 4.1: x' = x (1 + K1 r^2 + K2 r^4); "
     "OpenCV order [k1 k2 p1 p2 k3] with p1 = p2 = k3 = 0. Pixel centres at integer coordinates.";
 
+/// Throws VisionError if the file holds a second YAML document: OpenCV 4.6's parser can loop forever on one
+/// (a fuzzed file), and the files this project writes hold exactly one.
+void require_one_document(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  int separators = 0;
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("---", 0) == 0 && (line.size() == 3 || line[3] == ' ' || line[3] == '\r') && ++separators > 1)
+      throw VisionError("camera file " + path + " holds more than one YAML document");
+}
+
 cv::FileStorage open_read(const std::string& path) {
   if (!std::ifstream(path).good()) throw VisionFileNotFound("camera file not found: " + path);
+  require_one_document(path);
   try {
     cv::FileStorage fs(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_AUTO);
     if (!fs.isOpened()) throw VisionError("cannot open camera file " + path + " (not a FileStorage YAML/XML file?)");
