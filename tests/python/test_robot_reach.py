@@ -81,3 +81,36 @@ def test_the_robot_perceives_with_the_calibration_it_is_given(reacher, tmp_path)
     seen_true, seen_calibrated = (r.perceive("target_ball", 640) for r in (reacher, calibrated))
     assert seen_true is not None and seen_calibrated is not None
     assert seen_calibrated[2] / seen_true[2] == pytest.approx(1.05, abs=0.01)  # depth scales with f
+
+
+def test_after_a_head_turn_the_gyro_compensated_reach_lands_closer(reacher):
+    """§5.1, Eq. 5.4: with the neck turned 15° the target is seen in the turned eyes; rotated back by the
+    gyro's integral it is reached within the eyes' translation, used as seen it is missed by far more."""
+    import dataclasses
+
+    from nico.core import control
+    from nico.experiments.thesis import moved_head
+
+    config = moved_head.MovedHeadConfig(targets=2, angles_deg=(15.0,), seed=3)
+    world_targets, directions = moved_head.targets(config)
+    base = reacher.config
+    errors = {}
+    try:
+        for scheme in (control.HeadCompensation.EVERY_TICK, control.HeadCompensation.OFF):
+            reacher.config = dataclasses.replace(base, feedback=False, head_compensation=scheme)
+            results = [
+                reacher.reach(t, moved_head.turn(15.0, d))
+                for t, d in zip(world_targets, directions, strict=True)
+            ]
+            assert all(r["seen"] for r in results)
+            errors[scheme.name] = np.array([r["error_mm"] for r in results])
+            if scheme == control.HeadCompensation.EVERY_TICK:
+                # the gyro integrated the turn: a 15° pan-tilt turn rotates the eyes by 15–18°
+                assert all(14.0 < r["head_rotation_deg"] < 19.0 for r in results)
+    finally:
+        reacher.config = base
+    translation = [moved_head.TurnedHead().eye_translation_mm(moved_head.turn(15.0, d)) for d in directions]
+    assert np.all(errors["EVERY_TICK"] < 0.6 * errors["OFF"])
+    assert np.all(errors["EVERY_TICK"] < 1.5 * np.array(translation) + 5.0)
+    # the head turned back to where the model was learned
+    assert np.allclose(reacher.gyro.neck_deg(), reacher.neck_reference_deg, atol=1.0)

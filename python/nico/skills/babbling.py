@@ -30,9 +30,10 @@ from nico.body.kinematics import (
     to_eye_mm,
 )
 from nico.core import vision
-from nico.core.geometry import quaternion_matrix, rotation_matrices, rotation_vector
+from nico.core.geometry import rotation_matrices, rotation_vector
 from nico.core.paths import scene_path
 from nico.robot.handle import Robot
+from nico.skills.neck_gyro import eye_in_imu
 
 DATASET_FORMAT = "nico-babble"
 DATASET_VERSION = 1
@@ -189,9 +190,7 @@ class Babbler:
         self.start_eye_from_world = eye_from_world(self.world)
         self.start_neck = self._measured(NECK_JOINTS)
         self.gyro = GyroIntegrator(self.robot.sim.gyro.read().utime)
-        # The IMU-to-eye rotation is fixed (eyes parallel and still in the head): hardware geometry.
-        world_from_imu = quaternion_matrix(self.robot.sim.truth.body_pose("head").quaternion)
-        self.eye_in_imu = world_from_imu.T @ self.start_eye_from_world[:3, :3].T / 1000.0
+        self.eye_in_imu = eye_in_imu(self.robot)
         self.ranges = {j.name: (j.range_min, j.range_max) for j in self.world.joints}
 
     def _measured(self, joints: Sequence[str]) -> np.ndarray:

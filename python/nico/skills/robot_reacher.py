@@ -5,12 +5,15 @@ forward model until it predicts the hand within 50 mm (the target as seen at 320
 the hand seen at 640×480 whenever it is visible (the target as seen at 640×480; while the hand is hidden, its
 last sighting carried on by f~). Pointing: blind 10 mm steps of ITGA that turn into shoulder-only steps
 aimed at the line from the shoulder, as the forward model places it, through the target (pointing.point_at's
-settings). Scored by the true hand, shoulder and target.
+settings). Neck-gyro compensation (§5.1) is on: after the head turned (``reach(..., neck_turn_deg=...)``)
+the target and the seen hand, perceived in the turned eyes, are rotated into the frame the model learned by
+the gyro's integral over the turn (the C++ HeadCompensator). Scored by the true hand, shoulder and target.
 """
 
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Mapping
 
 import numpy as np
 
@@ -25,8 +28,10 @@ from nico.body.kinematics import (
     to_eye_mm,
 )
 from nico.core import control, vision
+from nico.core.geometry import rotation_vector
 from nico.core.learning import Rbfn
 from nico.robot.handle import Robot
+from nico.skills.neck_gyro import NeckGyro, eye_in_imu
 from nico.skills.pointing import plan as pointing
 
 #: The right arm hanging by the body, out of the cameras' view (as the babble keyframe holds the left) [rad].
@@ -50,10 +55,18 @@ class RobotReachConfig:
     #: While the hand is hidden in the fine phase (near arrival the target ball covers it), x~ is where it was
     #: last seen moved on by f~'s prediction since, instead of f~(θ~) with all of the model's error.
     dead_reckoning: bool = True
+    #: False: the fine phase runs blind too (x~ = f~(θ~) throughout; no image is rendered while reaching).
+    feedback: bool = True
+    #: How the gyro's head rotation enters the controller (control.HeadCompensation); OFF: uncompensated.
+    head_compensation: control.HeadCompensation = control.HeadCompensation.EVERY_TICK
+    neck_speed: float = 0.5  #: neck velocity limit of a head turn [rad/s]
+    neck_settle_ticks: int = 60  #: ticks a head turn may take before the robot looks anyway
 
 
 class RobotReacher:
-    """Reaches of a calibrated simulated robot, with its cameras rendered for perception."""
+    """Reaches of a calibrated simulated robot, with its cameras rendered for perception. Made at the
+    posture the forward model was babbled in (the head there is the gyro's reference); ``config`` may be
+    replaced between reaches."""
 
     def __init__(self, robot: Robot, net: Rbfn, config: RobotReachConfig | None = None):
         if robot.sim is None or not robot.calibrated:
@@ -65,6 +78,9 @@ class RobotReacher:
         ranges = {j.name: (j.range_min, j.range_max) for j in robot.sim.world.joints}
         self.limits = np.degrees([ranges[n] for n in ARM_JOINTS])
         self.shoulder = pointing.shoulder_estimate(net)  # where f~ places the shoulder: pointing's aim
+        self.gyro = NeckGyro(robot)
+        self.eye_in_imu = eye_in_imu(robot)
+        self.neck_reference_deg = self.gyro.neck_deg()  # the head now (babble posture): the model's frame
         self.pipelines = {
             w: vision.ball_pipeline(vision.robot_rig(w, self.config.camera_yaml), min_area_fraction=0.7)
             for w in (self.config.coarse_width, self.config.fine_width)
@@ -85,11 +101,32 @@ class RobotReacher:
         self.robot.command_positions(dict(zip(ARM_JOINTS, posture_rad, strict=True)))
         for _ in range(ticks):
             self.robot.tick()
+            self.gyro.sample()
+
+    def _turn_head(self, turn_deg: Mapping[str, float]) -> None:
+        """The neck joints to the reference posture plus ``turn_deg`` (every other neck joint at its
+        reference), the gyro sampled all the way."""
+        unknown = set(turn_deg) - set(self.gyro.neck_joints)
+        if unknown:
+            raise ValueError(
+                f"not neck joints: {', '.join(sorted(unknown))}; they are {self.gyro.neck_joints}"
+            )
+        reference = dict(zip(self.gyro.neck_joints, self.neck_reference_deg, strict=True))
+        posture = {n: np.radians(reference[n] + turn_deg.get(n, 0.0)) for n in reference}
+        c = self.config
+        self.gyro.turn(posture, c.neck_speed, settle_deg=0.05, max_ticks=c.neck_settle_ticks)
 
     def _controller(self, step: float, tolerance: float, feedback: bool = False) -> control.ReachController:
         """The coarse (blind) or, with ``feedback``, the fine phase's controller (presets.feedback_phase)."""
-        phase = control.ReachControllerOptions(itga=control.presets.feedback_phase()) if feedback else None
-        return control.ReachController(
+        head = control.HeadCompensationOptions(
+            scheme=self.config.head_compensation,
+            eye_in_imu=self.eye_in_imu,
+            neck_reference_deg=self.neck_reference_deg,
+        )
+        phase = control.ReachControllerOptions(head=head)
+        if feedback:
+            phase.itga = control.presets.feedback_phase()
+        controller = control.ReachController(
             self.net,
             self.net,
             self.limits,
@@ -99,12 +136,20 @@ class RobotReacher:
             tolerance=tolerance,
             redistribute_at_limits=True,
         )
+        self.gyro.feed(controller)
+        return controller
 
-    def _see_target(self, target_world_m: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
-        """Puts the target ball there and looks at it with the arm hanging out of view, at the coarse and at
+    def _see_target(
+        self, target_world_m: np.ndarray, neck_turn_deg: Mapping[str, float] | None = None
+    ) -> tuple[np.ndarray, np.ndarray] | None:
+        """Puts the target ball there and, with the arm hanging out of view and the head turned by
+        ``neck_turn_deg`` from the reference posture (neck joint -> deg), looks at it at the coarse and at
         the fine resolution (the coarse sighting where the fine images miss it); then the arm goes to the
         mid-range posture, where every movement starts (§4.3). None if the coarse cameras miss the ball."""
         self.robot.sim.scene.set_position("target", np.asarray(target_world_m, float))
+        self.gyro.restart()
+        if neck_turn_deg:
+            self._turn_head(neck_turn_deg)
         self._move_to(REST_POSTURE_RAD)
         coarse = self.perceive("target_ball", self.config.coarse_width)
         if coarse is None:
@@ -126,15 +171,22 @@ class RobotReacher:
         if tick.moved:
             self.robot.command_positions(dict(zip(ARM_JOINTS, np.radians(tick.command), strict=True)))
         self.robot.tick()
+        controller.take_imu(*self.gyro.sample())
         return tick
 
-    def reach(self, target_world_m: np.ndarray) -> dict:
-        """Look at the target ball with the arm hanging out of view, move to the mid-range posture (where
-        every reach starts, §4.3), reach for it. Returns what happened, with the true final error."""
+    def reach(self, target_world_m: np.ndarray, neck_turn_deg: Mapping[str, float] | None = None) -> dict:
+        """Look at the target ball with the arm hanging out of view (the head first turned by
+        ``neck_turn_deg``, neck joint -> deg, from the reference posture), move to the mid-range posture
+        (where every reach starts, §4.3), reach for it; the head then turns back. Returns what happened,
+        with the true final error."""
+        seen = self._see_target(target_world_m, neck_turn_deg)
+        result = {"seen": False} if seen is None else self._reach_seen(seen, target_world_m)
+        if neck_turn_deg:
+            self._turn_head({})
+        return result
+
+    def _reach_seen(self, seen: tuple[np.ndarray, np.ndarray], target_world_m: np.ndarray) -> dict:
         c = self.config
-        seen = self._see_target(target_world_m)
-        if seen is None:
-            return {"seen": False}
         ticks, feedback_ticks = 0, 0
         # θ~ integrates the commands (Table 4.1): stepping from the encoders instead, each step is cancelled
         # by the servos' steady-state sag under gravity and the reach creeps to a stop short of the target.
@@ -152,7 +204,7 @@ class RobotReacher:
         # the hand last seen [mm] and f~ there: while it is hidden, f~ carries it on from there
         sighting = None
         while ticks < c.max_ticks:
-            hand = self.perceive("hand_ball", c.fine_width)
+            hand = self.perceive("hand_ball", c.fine_width) if c.feedback else None
             feedback_ticks += hand is not None
             if hand is not None:
                 sighting = (hand, self._predict(theta))
@@ -174,6 +226,7 @@ class RobotReacher:
             "feedback_ticks": feedback_ticks,
             "state": tick.state.name,
             "perceived_distance_mm": float(tick.distance),
+            "head_rotation_deg": float(np.degrees(np.linalg.norm(rotation_vector(fine.head_rotation)))),
         }
 
     def point(self, target_world_m: np.ndarray) -> dict:

@@ -1,0 +1,60 @@
+"""The head gyro as the reaching controllers take it (thesis §5.1): every tick's sample with the neck's
+measured posture, kept for the length of one reach so that each controller of it (the coarse and the fine
+phase) integrates the same head rotation, and the neck turns that the samples record."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+import numpy as np
+
+from nico.body.kinematics import NECK_JOINTS, eye_from_world
+from nico.core import control
+from nico.core.geometry import quaternion_matrix
+from nico.robot.handle import Robot
+
+
+def eye_in_imu(robot: Robot) -> np.ndarray:
+    """The eye frame's axes in the head gyro's frame (v_gyro = E v_eye). Fixed while the eyes are parallel and
+    still in the head — hardware geometry, read once from the simulated head."""
+    world_from_imu = quaternion_matrix(robot.sim.truth.body_pose("head").quaternion)
+    return world_from_imu.T @ eye_from_world(robot.sim.world)[:3, :3].T / 1000.0
+
+
+class NeckGyro:
+    """Gyro samples (utime [us], rate [rad/s, gyro frame], neck [deg]) since ``restart``."""
+
+    def __init__(self, robot: Robot, neck_joints: tuple[str, ...] = NECK_JOINTS):
+        if robot.sim is None:
+            raise ValueError("NeckGyro reads the simulated head gyro")
+        self.robot = robot
+        self.neck_joints = neck_joints
+        self._index = [robot.driver.joint_index(n) for n in neck_joints]
+        self.samples: list[tuple[int, np.ndarray, np.ndarray]] = []
+
+    def neck_deg(self) -> np.ndarray:
+        return np.degrees(self.robot.joint_positions()[self._index])
+
+    def restart(self) -> None:
+        """Forget the samples; the next controller integrates from the newest one on."""
+        self.samples = [self._read()]
+
+    def sample(self) -> tuple[int, np.ndarray, np.ndarray]:
+        """Reads the sample of the tick just taken and keeps it."""
+        self.samples.append(self._read())
+        return self.samples[-1]
+
+    def feed(self, controller: control.ReachController) -> None:
+        """Gives a new controller every sample so far."""
+        for utime, rate, neck in self.samples:
+            controller.take_imu(utime, rate, neck)
+
+    def turn(self, posture_rad: Mapping[str, float], speed: float, settle_deg: float, max_ticks: int) -> int:
+        """Servos the neck joints to ``posture_rad`` at ``speed`` [rad/s] and ticks until every joint is
+        still, sampling each tick; returns the ticks taken."""
+        self.robot.command_positions(posture_rad, max_velocity=speed)
+        return self.robot.tick_until_still(settle_deg, max_ticks, min_ticks=2, on_tick=self.sample)
+
+    def _read(self) -> tuple[int, np.ndarray, np.ndarray]:
+        s = self.robot.sim.gyro.read()
+        return int(s.utime), np.asarray(s.angular_velocity, float), self.neck_deg()
