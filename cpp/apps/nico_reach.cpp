@@ -106,12 +106,13 @@ int main(int argc, char** argv) {
   head.eye_in_imu = nico::apps::default_eye_in_imu();
   double duration = 0.0, rate = 10.0, max_age = 0.5, watchdog = 0.3, retarget_mm = 1.0;
   double kappa_threshold = nico::control::TruncationOptions{}.kappa_threshold;
-  bool quiet = false, json = false, pointing = false;
+  bool quiet = false, json = false, pointing = false, from_encoders = false;
   nico::control::ItgaOptions itga;
   itga.max_steps = 300;
   CLI::App app(
       "The reaching controller (ITGA, thesis Table 4.1) as an LCM node at a fixed rate. Each tick: one ITGA step\n"
-      "from the newest NICO_JOINT_STATE towards the newest NICO_TARGET (point3_t, eye frame), with the perceived\n"
+      "from theta~ (the reach's own commands integrated, as Table 4.1 does; the newest NICO_JOINT_STATE at the\n"
+      "reach's start) towards the newest NICO_TARGET (point3_t, eye frame), with the perceived\n"
       "hand (NICO_HAND, or found in NICO_STEREO with --stereo-rig) replacing the model's prediction when fresh;\n"
       "neck-gyro compensation (thesis 5.1): the head gyro's NICO_IMU samples (imu_t, rad/s) are integrated while\n"
       "the neck joints of NICO_JOINT_STATE move, and the target and the seen hand are rotated by that head\n"
@@ -188,6 +189,9 @@ int main(int argc, char** argv) {
       ->check(nico::apps::non_negative());
   nico::apps::add_lcm_url(app, url);
   nico::apps::add_duration(app, duration);
+  app.add_flag("--from-encoders", from_encoders,
+               "step every tick from the measured NICO_JOINT_STATE instead of theta~ (servos that sag short of "
+               "their commands then cancel the small steps near the target)");
   app.add_flag("--quiet", quiet, "no start, watchdog and end reports on stdout");
   nico::apps::add_json(app, json, "timing in ms, counters, final state");
   if (const auto exit_code = nico::apps::parse_command_line(app, argc, argv)) return *exit_code;
@@ -234,6 +238,7 @@ int main(int argc, char** argv) {
     node_options.freshness.max_age_us = static_cast<int64_t>(max_age * 1e6);
     node_options.watchdog_us = static_cast<int64_t>(watchdog * 1e6);
     node_options.retarget_mm = retarget_mm;
+    node_options.integrate_commands = !from_encoders;
     nico::apps::ReachNode node(controller, bus, node_options);
     if (!stereo_rig_path.empty()) node.set_stereo_rig(nico::vision::load_stereo_yaml(stereo_rig_path));
     if (!quiet)

@@ -166,6 +166,7 @@ void ReachNode::on_target(const std::vector<uint8_t>& bytes) {
     const Eigen::Vector3d target = Eigen::Map<const Eigen::Vector3d>(msg.position) * 1000.0;
     const auto& current = controller_.target();
     if (current && target.allFinite() && (target - *current).norm() < options_.retarget_mm) return;
+    theta_tilde_.reset();  // a new reach starts from the encoders
     try {
       controller_.set_target(target);
     } catch (const std::invalid_argument& e) {
@@ -263,7 +264,11 @@ void ReachNode::tick(int64_t utime) {
   std::optional<Eigen::Vector3d> hand;
   if (hand_mm_ && utime - hand_utime_ <= options_.freshness.max_age_us) hand = hand_mm_;
   hand_mm_.reset();
-  last_ = controller_.tick(*theta_deg_, hand);
+  const bool under_way =
+      controller_.state() == control::ReachState::kReaching || controller_.state() == control::ReachState::kPointing;
+  if (!under_way || !options_.integrate_commands) theta_tilde_.reset();
+  last_ = controller_.tick(theta_tilde_ ? *theta_tilde_ : *theta_deg_, hand);
+  if (last_.moved && options_.integrate_commands) theta_tilde_ = last_.command;
   if (!last_.error.empty()) last_error_ = last_.error;
   if (last_.moved) publish_command(utime);
   if (rig_ && last_.moved && !last_.visual_feedback) ++counters_.blind_steps;

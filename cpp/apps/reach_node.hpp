@@ -44,6 +44,10 @@ struct ReachNodeOptions {
   int64_t watchdog_us = 300000;  ///< hold once the newest joint state is older than this [us]
   double retarget_mm = 1.0;      ///< a target that moved less than this does not restart the reach [mm]
   double max_velocity = 0.0;     ///< joint_command_t max_velocity [rad/s]; 0 = driver default
+  /// Step from θ~, the integral of the node's own commands, once a reach is under way (Table 4.1), reading the
+  /// encoders only at its start: stepping from the measured θ, the servos' steady-state sag under gravity cancels
+  /// the small steps near the target and the reach stalls short of it. False: every step from the encoders.
+  bool integrate_commands = true;
 };
 
 /// What the node has received and done, by outcome.
@@ -99,6 +103,7 @@ class ReachNode {
   runtime::FreshnessCheck state_fresh_, target_fresh_, hand_fresh_, stereo_fresh_, imu_fresh_;
   std::optional<Eigen::VectorXd> theta_deg_;  // newest accepted joint state
   std::optional<Eigen::VectorXd> neck_deg_;   // its neck joints, when it had them all
+  std::optional<Eigen::VectorXd> theta_tilde_;  // θ~: the latest command of the reach under way
   std::optional<Eigen::Vector3d> hand_mm_;    // newest perceived hand, used once
   int64_t hand_utime_ = 0;
   std::optional<vision::StereoRig> rig_;

@@ -49,11 +49,11 @@ struct Rig {
   Arm arm;
   runtime::LcmBus bus{"memq://"};
   control::ReachController controller{arm.f(), arm.J(), 4, options()};
-  ReachNode node{controller, bus, node_options()};
+  ReachNode node;
   std::vector<nico_lcm::joint_command_t> commands;
   std::vector<nico_lcm::reach_status_t> statuses;
 
-  Rig() {
+  explicit Rig(const ReachNodeOptions& o = node_options()) : node(controller, bus, o) {
     bus.subscribe(runtime::kJointCommandChannel, [this](const std::string&, const std::vector<uint8_t>& b) {
       commands.push_back(runtime::decode_message<nico_lcm::joint_command_t>(b.data(), b.size()));
     });
@@ -149,6 +149,30 @@ TEST(ReachNode, CommandsTheControllersStepsUntilConverged) {
   r.tick();  // converged: status, but no more commands
   EXPECT_EQ(static_cast<int>(r.commands.size()), batch.steps);
   EXPECT_EQ(r.statuses.back().state, kArrived);
+}
+
+TEST(ReachNode, StepsFromItsOwnCommandsNotFromTheSaggingEncoders) {
+  // The servos stop 0.5 deg short of every command (steady-state sag under gravity): stepping from θ~, the
+  // integral of its commands, the node takes Table 4.1's steps all the same; from the encoders it does not.
+  const Eigen::Vector3d goal = Arm().forward(Eigen::Vector4d(40, 30, 10, 60));
+  const control::ReachResult batch = control::itga(Arm().f(), Arm().J(), Arm::mid(), goal, Rig::options().itga);
+  for (const bool integrate : {true, false}) {
+    ReachNodeOptions o = Rig::node_options();
+    o.integrate_commands = integrate;
+    Rig r(o);
+    r.state(Arm::mid());
+    r.target(goal);
+    for (int i = 0; i < 100 && r.controller.state() == control::ReachState::kReaching; ++i) {
+      r.tick();
+      r.state(r.last_command_deg() - Eigen::Vector4d::Constant(0.5));
+    }
+    if (integrate) {
+      ASSERT_EQ(static_cast<int>(r.commands.size()), batch.steps);
+      EXPECT_LT((r.last_command_deg() - batch.theta).norm(), 1e-9);
+    } else {
+      EXPECT_GT((r.last_command_deg() - batch.theta).norm(), 0.1);
+    }
+  }
 }
 
 TEST(ReachNode, RejectsStaleAndNanTargetsAndNeverCommandsForThem) {
