@@ -1,11 +1,17 @@
-"""The Gymnasium environments: Gymnasium's own checker, seeding, a random agent, bad input."""
+"""The Gymnasium environments: Gymnasium's own checker, seeding, a random agent, bad input; the
+joint-attention training example learns."""
+
+import importlib.util
+from pathlib import Path
 
 import gymnasium as gym
 import nico.envs  # noqa: F401  (registers the environments)
 import numpy as np
 import pytest
 from gymnasium.utils.env_checker import check_env
+from nico.envs.joint_attention import NicoJointAttentionEnv
 from nico.envs.reach import NicoReachEnv
+from nico.skills.attention.protocols import OBJECT_NAMES, AttentionConfig
 
 
 def test_nico_reach_passes_gymnasiums_environment_checker():
@@ -77,3 +83,135 @@ def test_bad_actions_and_settings_are_refused_clearly():
     for bad in ({"perception": "telepathy"}, {"reward": "money"}, {"render_mode": "human"}):
         with pytest.raises(ValueError):
             NicoReachEnv(**bad)
+
+
+# ---- NicoJointAttention-v0 -------------------------------------------------------------------------------
+def test_nico_joint_attention_passes_gymnasiums_environment_checker_in_every_setting():
+    for settings in (
+        {},
+        {"initiator": "robot"},
+        {"reward": "shared"},
+        {"attention": AttentionConfig(cue="head+eyes")},
+    ):
+        check_env(gym.make("NicoJointAttention-v0", **settings).unwrapped)
+
+
+def joint_attention_episode(env, seed: int, actions) -> tuple[list, list]:
+    observations, rewards = [env.reset(seed=seed)[0]], []
+    for action in actions:
+        observation, reward, terminated, truncated, _ = env.step(action)
+        observations.append(observation)
+        rewards.append(reward)
+        if terminated or truncated:
+            break
+    return observations, rewards
+
+
+def test_a_seed_reproduces_a_joint_attention_episode():
+    env = gym.make("NicoJointAttention-v0", initiator="robot", reward="shared")
+    actions = [8, *[0] * 20, *[2] * 15, 0, 2]  # point at M, watch her, look at M
+    first, again = (joint_attention_episode(env, 3, actions) for _ in range(2))
+    assert again[1] == first[1] and sum(first[1]) > 0
+    for a, b in zip(first[0], again[0], strict=True):
+        assert all(np.array_equal(a[key], b[key]) for key in a)
+    other = joint_attention_episode(env, 4, actions)[0]
+    assert not np.array_equal(other[5]["head"], first[0][5]["head"])  # her head pose differs
+
+
+def test_a_random_agent_ends_its_episodes_within_the_spaces():
+    env = gym.make("NicoJointAttention-v0", reward="shared")
+    env.action_space.seed(0)
+    lengths, rewards = [], 0.0
+    for episode in range(20):
+        env.reset(seed=episode)
+        for step in range(1, 101):  # noqa: B007  (its last value is the episode's length)
+            observation, reward, terminated, truncated, info = env.step(env.action_space.sample())
+            assert env.observation_space.contains(observation) and reward in (0.0, 1.0)
+            assert observation["head_seen"] == (
+                observation["gaze"] == 0
+            )  # her head is seen only when looked at
+            rewards += reward
+            if terminated or truncated:
+                break
+        lengths.append(step)
+        assert terminated and info["looked_at"] in OBJECT_NAMES  # she has turned back to the robot
+    assert 10 < np.mean(lengths) < 100 and rewards > 0  # a random gaze now and then shares her attention
+
+
+def test_the_answer_pays_when_she_attends_to_the_object_looked_at():
+    env = gym.make("NicoJointAttention-v0")
+    observation, info = env.reset(seed=1)
+    early = env.step(1 + OBJECT_NAMES.index(info["looked_at"]))  # before her eyes reach it
+    assert early[1] == 0.0 and early[2]
+    _, info = env.reset(seed=1)
+    while not info["attended"]:
+        observation, reward, terminated, _, info = env.step(0)
+        assert reward == 0.0 and not terminated
+    right = 1 + OBJECT_NAMES.index(info["attended"])
+    wrong = 1 + (right % len(OBJECT_NAMES))
+    for action, paid in ((right, 1.0), (wrong, 0.0)):
+        _, info = env.reset(seed=1)
+        while not info["attended"]:
+            _, _, _, _, info = env.step(0)
+        _, reward, terminated, _, _ = env.step(action)
+        assert reward == paid and terminated
+
+
+def test_she_follows_the_robots_point_after_her_social_delay():
+    env = NicoJointAttentionEnv(initiator="robot", subjects=["dan"])
+    observation, info = env.reset(seed=2)
+    assert info["looked_at"] == "" and observation["since_point_s"][0] == -1.0
+    observation, *_, info = env.step(7 + OBJECT_NAMES.index("R"))  # point at R
+    assert observation["pointed"] == 1 + OBJECT_NAMES.index("R") and info["looked_at"] == "R"
+    seen, since = [], []
+    for _ in range(100):
+        observation, _, terminated, _, info = env.step(0)
+        if info["attended"] == "R":
+            seen.append(observation["head"])
+            since.append(observation["since_point_s"][0])
+        if terminated:
+            break
+    # his eyes reach R a quarter second into his head's turn, which ends at his social delay after completion
+    response = env.response
+    assert since[0] == pytest.approx(response.settle_s - response.turn_s + 0.25, abs=0.15)
+    assert since[-1] == pytest.approx(response.settle_s + response.dwell_s, abs=0.15) and terminated
+    # his head turns right (negative yaw) and down toward R, not all the way (a share of ~0.85)
+    assert seen[-1][0] < -5.0 and seen[-1][1] > 15.0
+
+
+def test_the_rendered_head_pose_is_close_to_the_truth():
+    env = NicoJointAttentionEnv(head_pose="rendered", render_mode="rgb_array")
+    env.reset(seed=3)
+    errors = []
+    for _ in range(30):
+        observation, _, _, _, info = env.step(0)
+        errors.append(np.abs(observation["head"] - info["head_true_deg"]).max())
+    assert info["attended"] and max(errors) < 1.5  # the estimator's error at 320x240 is ~0.4 deg
+    assert env.render().shape == (240, 320, 3)
+
+
+def test_bad_joint_attention_actions_and_settings_are_refused_clearly():
+    env = NicoJointAttentionEnv()
+    env.reset(seed=0)
+    for bad in (np.nan, 7, -1, 2.0, "M"):
+        with pytest.raises(ValueError, match="integer in 0..6"):
+            env.step(bad)
+    for bad in (
+        {"initiator": "nobody"},
+        {"reward": "money"},
+        {"head_pose": "telepathy"},
+        {"subjects": ["zoe"]},
+    ):
+        with pytest.raises(ValueError):
+            NicoJointAttentionEnv(**bad)
+
+
+def test_the_training_example_learns_joint_attention():
+    path = Path(__file__).parents[2] / "examples" / "train_joint_attention.py"
+    spec = importlib.util.spec_from_file_location("train_joint_attention", path)
+    example = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(example)
+    result = example.main(["--episodes", "1000", "--eval-every", "500", "--eval-episodes", "100"])
+    assert [p["episodes"] for p in result["curve"]] == [0, 500, 1000]
+    # better than random (which answers before she looks), and than guessing the object (1/6) once she does
+    assert result["final_success_rate"] > max(0.5, result["random_success_rate"] + 0.4)

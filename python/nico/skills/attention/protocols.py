@@ -140,6 +140,12 @@ def _frames(
     )
 
 
+def indicated_object(target: str, config: AttentionConfig) -> str:
+    """The object the caregiver sees the robot point at when it means ``target``: that one, or with a
+    ``pointing_model`` the one its arm line passes closest to."""
+    return pointer(config.pointing_model).point(target)[0] if config.pointing_model else target
+
+
 def learning_episode(
     caregiver: Caregiver,
     config: AttentionConfig,
@@ -153,8 +159,7 @@ def learning_episode(
     go out on ``events``; the frames (from the start of the point until the caregiver's head is back) are
     timed from the completion the joint-attention side receives."""
     target = str(rng.choice(OBJECT_NAMES))
-    indicated = pointer(config.pointing_model).point(target)[0] if config.pointing_model else target
-    response = caregiver.respond(indicated, config.point_s)
+    response = caregiver.respond(indicated_object(target, config), config.point_s)
     hold = max(config.sample_delay_s, response.settle_s + response.dwell_s + response.turn_s) + 0.5
     point_start = start_s + config.engage_s + config.look_down_s + config.look_back_s
     completion = point_start + config.point_s
