@@ -5,11 +5,11 @@ from __future__ import annotations
 import typer
 
 import nico
-from nico.cli import check, rerun
+from nico.cli import check, rerun, view
 from nico.cli.commands import RECORDING
 
 #: the command modules in the order `nico --help` lists them; each names its commands in COMMANDS
-GROUPS = (check, *RECORDING, rerun)
+GROUPS = (check, *RECORDING, rerun, view)
 
 app = typer.Typer(
     help="Nico: a simulated infant humanoid that learns to reach, point and share attention.",
