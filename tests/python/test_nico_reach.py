@@ -267,6 +267,6 @@ def test_point_takes_the_steps_of_nico_point(tmp_path, arm, model_file):
         theta, expected = start_rad * k, []
         while (tick := controller.tick(theta)).moved:
             expected.append(tick.command / k)
-            theta = expected[-1] * k
+            theta = tick.command  # θ~: nico-reach steps from its own commands, as nico point does
         assert controller.state == ReachState.POINTING and len(expected) > 5
         np.testing.assert_array_equal(np.array(run["commands"]), np.array(expected))

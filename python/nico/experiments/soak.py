@@ -84,11 +84,13 @@ class _TimedPipeline:
 
 
 class _TimedController:
+    """The controller with its ticks timed; everything else (set_target, take_imu, ...) passed through."""
+
     def __init__(self, controller, clock: TickClock):
         self.controller, self.clock = controller, clock
 
-    def set_target(self, target):
-        return self.controller.set_target(target)
+    def __getattr__(self, name: str):
+        return getattr(self.controller, name)
 
     def tick(self, theta, hand):
         start = time.perf_counter()
