@@ -65,7 +65,9 @@ int main(int argc, char** argv) {
       ->type_name("N")
       ->check(nico::apps::non_negative());
   nico::apps::add_duration(app, duration);
-  app.add_option("--speed", speed, "run this many times faster than real time")
+  app.add_option("--speed", speed,
+                 "run this many times faster than real time (rates, the gyro's and the joints', are then per "
+                 "wall-clock second, as the utimes are)")
       ->type_name("X")
       ->check(nico::apps::positive());
   app.add_option(
@@ -133,6 +135,7 @@ int main(int argc, char** argv) {
     nico::apps::SimNodeOptions node_options;
     node_options.freshness.max_age_us = static_cast<int64_t>(max_age * 1e6);
     node_options.watchdog_us = static_cast<int64_t>(watchdog * 1e6);
+    node_options.speed = speed;
     nico::apps::SimNode node(sim, bus, node_options);
     if (calibrate) {
       const auto table =

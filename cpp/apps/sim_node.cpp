@@ -186,7 +186,8 @@ void SimNode::publish_state(int64_t utime) {
     state.name.push_back(name);
     state.encoder_counts.push_back(static_cast<int32_t>(counts));
     state.position.push_back(calibration_ && calibration_->contains(name) ? calibration_->position(name, counts) : 0.0);
-    state.velocity.push_back(known ? (counts - previous_counts_[j]) / cpu / sim_.options().tick_seconds : 0.0);
+    const double per_second = options_.speed / sim_.options().tick_seconds;
+    state.velocity.push_back(known ? (counts - previous_counts_[j]) / cpu * per_second : 0.0);
     state.effort.push_back(motors.effort(j));
     state.stalled.push_back(motors.stalled(j));
     previous_counts_[j] = counts;
@@ -197,7 +198,7 @@ void SimNode::publish_state(int64_t utime) {
   imu.utime = utime;
   const auto& sample = sim_.gyro().latest();
   for (int i = 0; i < 3; ++i) {
-    imu.angular_velocity[i] = sample.angular_velocity[i];
+    imu.angular_velocity[i] = sample.angular_velocity[i] * options_.speed;
     imu.linear_acceleration[i] = 0.0;
   }
   publish(bus_, runtime::kImuChannel, imu);

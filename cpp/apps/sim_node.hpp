@@ -23,6 +23,9 @@ struct SimNodeOptions {
   /// Hold a joint once its newest joint command is older than this [us]; 0 = never. Motor commands are not
   /// watched.
   int64_t watchdog_us = 300000;
+  /// Simulated seconds per second of the utimes the node is given (nico-sim --speed). Rates (joint velocities, the
+  /// gyro) are published per second of utime, so that a node integrating them over utimes gets the simulated angles.
+  double speed = 1.0;
 };
 
 /// What the node has received, by outcome.

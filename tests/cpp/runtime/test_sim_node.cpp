@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
+#include <nico_lcm/imu_t.hpp>
 #include <nico_lcm/joint_command_t.hpp>
 #include <nico_lcm/joint_state_t.hpp>
 #include <nico_lcm/motor_command_t.hpp>
@@ -169,6 +172,40 @@ nico_lcm::joint_command_t joint_command(const std::string& name, double position
   joint.max_velocity = {velocity};
   joint.max_effort = {0.0};
   return joint;
+}
+
+TEST(SimNode, RatesArePerSecondOfItsUtimesAtAnySpeed) {
+  // At --speed 2 a simulated second passes in half a second of utime: the gyro's and the joints' rates double,
+  // so that integrating them over the utimes still gives the simulated angles.
+  std::vector<double> gyro_z, pan_velocity;
+  for (const double speed : {1.0, 2.0}) {
+    sim::Simulator s(kScene, seeded(3));
+    runtime::LcmBus bus("memq://");
+    apps::SimNodeOptions options;
+    options.speed = speed;
+    apps::SimNode node(s, bus, options);
+    node.set_calibration(drivers::calibrate(s.motors(), drivers::JointTable::load_csv(kJoints)).joints);
+    nico_lcm::imu_t imu;
+    nico_lcm::joint_state_t state;
+    bus.subscribe(runtime::kImuChannel, [&](const std::string&, const std::vector<uint8_t>& b) {
+      imu = runtime::decode_message<nico_lcm::imu_t>(b.data(), b.size());
+    });
+    bus.subscribe(runtime::kJointStateChannel, [&](const std::string&, const std::vector<uint8_t>& b) {
+      state = runtime::decode_message<nico_lcm::joint_state_t>(b.data(), b.size());
+    });
+    publish(bus, runtime::kJointCommandChannel, joint_command("neck_pan", 0.5, 0.5, runtime::now_utime()));
+    while (bus.handle(0)) {
+    }
+    for (int i = 0; i < 4; ++i) node.tick(runtime::now_utime());  // the neck pans at its velocity limit
+    while (bus.handle(0)) {
+    }
+    gyro_z.push_back(std::abs(imu.angular_velocity[2]));
+    const auto it = std::find(state.name.begin(), state.name.end(), "neck_pan");
+    pan_velocity.push_back(state.velocity[std::distance(state.name.begin(), it)]);
+  }
+  ASSERT_GT(gyro_z[0], 0.1);
+  EXPECT_NEAR(gyro_z[1] / gyro_z[0], 2.0, 1e-9);  // the same seeded simulation, twice the rate
+  EXPECT_NEAR(pan_velocity[1] / pan_velocity[0], 2.0, 1e-9);
 }
 
 TEST(SimNode, ClampsJointCommandsToTheRangeAndRejectsNonFiniteOnes) {
