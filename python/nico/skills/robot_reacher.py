@@ -34,6 +34,8 @@ from nico.robot.handle import Robot
 from nico.skills.neck_gyro import NeckGyro, eye_in_imu
 from nico.skills.pointing import plan as pointing
 
+#: Where a seen target ball is put out of every camera's view: under the floor [m, world].
+TARGET_AWAY_M = np.array([0.0, 0.0, -1.0])
 #: The right arm hanging by the body, out of the cameras' view (as the babble keyframe holds the left) [rad].
 REST_POSTURE_RAD = np.array([0.1, 0.0, 0.3, 0.0, 0.0, 0.0])
 
@@ -55,6 +57,9 @@ class RobotReachConfig:
     #: While the hand is hidden in the fine phase (near arrival the target ball covers it), x~ is where it was
     #: last seen moved on by f~'s prediction since, instead of f~(θ~) with all of the model's error.
     dead_reckoning: bool = True
+    #: Once seen, the target ball is taken out of the scene (the robot reaches for where it saw it): at arrival
+    #: the hand ball would sit inside it, hidden, and the last millimetres ran blind.
+    remove_seen_target: bool = True
     #: False: the fine phase runs blind too (x~ = f~(θ~) throughout; no image is rendered while reaching).
     feedback: bool = True
     #: How the gyro's head rotation enters the controller (control.HeadCompensation); OFF: uncompensated.
@@ -155,6 +160,8 @@ class RobotReacher:
         if coarse is None:
             return None
         fine = self.perceive("target_ball", self.config.fine_width)
+        if self.config.remove_seen_target:
+            self.robot.sim.scene.set_position("target", TARGET_AWAY_M)
         self._move_to(np.radians(self.limits.mean(axis=1)))
         return coarse, coarse if fine is None else fine
 
