@@ -106,6 +106,8 @@ int main(int argc, char** argv) {
   head.eye_in_imu = nico::apps::default_eye_in_imu();
   double duration = 0.0, rate = 10.0, max_age = 0.5, watchdog = 0.3, retarget_mm = 1.0;
   double kappa_threshold = nico::control::TruncationOptions{}.kappa_threshold;
+  double fine_switch_mm = 0.0;
+  nico::control::FinePhaseOptions fine;
   bool quiet = false, json = false, pointing = false, from_encoders = false;
   nico::control::ItgaOptions itga;
   itga.max_steps = 300;
@@ -147,8 +149,20 @@ int main(int argc, char** argv) {
                "places it); the step, damping and kappa options given explicitly override the preset's");
   app.add_option("--kappa-threshold", kappa_threshold, "condition number above which pointing truncates J")
       ->type_name("K");
+  app.add_option("--fine-phase", fine_switch_mm,
+                 "run 4.3's two phases: blind steps (--step-size) until the model predicts the hand within this, "
+                 "then the feedback phase (--fine-step-size steps with the hand seen, confirm arrival, at most 20 "
+                 "deg per joint per step) [mm]; 0: one phase (4.3 uses 50)")
+      ->type_name("MM")
+      ->check(nico::apps::non_negative());
+  app.add_option("--fine-step-size", fine.itga.step_size, "the fine phase's Cartesian step bound per tick [mm]")
+      ->type_name("MM")
+      ->check(nico::apps::positive())
+      ->capture_default_str();
   app.add_option("--stereo-rig", stereo_rig_path,
-                 "stereo rig YAML: find the hand ball in NICO_STEREO pairs (visual feedback)")
+                 "stereo rig YAML (OpenCV's, e.g. the cameras stage's stereo.yaml: the robot's own calibration): "
+                 "find the hand ball in NICO_STEREO pairs (visual feedback); its intrinsics are scaled to the frames' "
+                 "size, so one calibration serves both of 4.3's resolutions")
       ->type_name("PATH");
   const std::map<std::string, nico::control::HeadCompensation> schemes = {
       {"off", nico::control::HeadCompensation::kOff},
@@ -227,6 +241,12 @@ int main(int argc, char** argv) {
       if (app.count("--kappa-threshold")) options.pointing->kappa_threshold = kappa_threshold;
     }
     options.itga.limits = limits_deg(table, joints);
+    if (fine_switch_mm > 0.0) {
+      if (pointing) throw std::invalid_argument("--fine-phase and --point exclude each other: pointing has one phase");
+      fine.switch_mm = fine_switch_mm;
+      fine.itga.max_steps = itga.max_steps;
+      options.fine = fine;
+    }
     head.neck_reference_deg =
         Eigen::Map<const Eigen::VectorXd>(neck_reference.data(), static_cast<Eigen::Index>(neck_reference.size()));
     options.head = head;

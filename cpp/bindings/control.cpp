@@ -165,6 +165,7 @@ void bind_reach_controller(py::module_& m) {
       .def_readonly("distance", &ReachTick::distance, "||target - predicted|| [mm].")
       .def_readonly("condition_number", &ReachTick::condition_number)
       .def_readonly("visual_feedback", &ReachTick::visual_feedback, "The perceived hand replaced f~(theta).")
+      .def_readonly("fine_phase", &ReachTick::fine_phase, "In the fine phase: the next tick uses a perceived hand.")
       .def_readonly("error", &ReachTick::error, "Why input was ignored this tick ('' if none was).")
       .def("__repr__", [](const ReachTick& t) {
         return "ReachTick(state=" + std::string(control::to_string(t.state)) +
@@ -183,8 +184,15 @@ void bind_reach_controller(py::module_& m) {
            py::keep_alive<1, 2>(),  // an Rbfn's fast path holds a pointer to it
            py::keep_alive<1, 3>())
       .def(
-          "set_target", [](ReachController& c, const Array& target) { c.set_target(point_arg(target, "target")); },
-          py::arg("target"), "Starts a reach to target (mm); NaN/inf raise ValueError and leave it REJECTED (idle).")
+          "set_target",
+          [](ReachController& c, const Array& target, const std::optional<Array>& fine_target) {
+            std::optional<Eigen::Vector3d> fine;
+            if (fine_target) fine = point_arg(*fine_target, "fine_target");
+            c.set_target(point_arg(target, "target"), fine);
+          },
+          py::arg("target"), py::arg("fine_target") = py::none(),
+          "Starts a reach to target (mm; fine_target: the fine phase's, as seen at the finer resolution); NaN/inf "
+          "raise ValueError and leave it REJECTED (idle).")
       .def("clear_target", &ReachController::clear_target, "Drops the target: IDLE, holding.")
       .def(
           "tick",

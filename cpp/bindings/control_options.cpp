@@ -181,12 +181,23 @@ void bind_control_options(py::module_& m) {
       .def_readwrite("reanchor_deg", &HeadCompensationOptions::reanchor_deg,
                      "Still within this of the reference posture [deg]: the rotation restarts at the identity.");
 
+  options_class<control::FinePhaseOptions>(
+      m, "FinePhaseOptions",
+      "Section 4.3's fine phase: after the blind coarse phase predicts the hand within switch_mm, these steps "
+      "with the perceived hand.",
+      {"switch_mm", "itga"})
+      .def_readwrite("switch_mm", &control::FinePhaseOptions::switch_mm, "mm: the coarse phase's end.")
+      .def_readwrite("itga", &control::FinePhaseOptions::itga,
+                     "ItgaOptions of the fine steps (default presets.feedback_phase; no limits: the coarse ones).");
+
   options_class<ReachControllerOptions>(m, "ReachControllerOptions", "Settings of a ReachController.",
-                                        {"itga", "pointing", "head"})
+                                        {"itga", "pointing", "head", "fine"})
       .def_readwrite("itga", &ReachControllerOptions::itga, "ItgaOptions of every step.")
       .def_readwrite("head", &ReachControllerOptions::head, "HeadCompensationOptions of take_imu.")
       .def_property("pointing", copy_of(&ReachControllerOptions::pointing), set(&ReachControllerOptions::pointing),
-                    "TruncationOptions (a copy): point at targets out of reach, as point() does; None: reach only.");
+                    "TruncationOptions (a copy): point at targets out of reach, as point() does; None: reach only.")
+      .def_property("fine", copy_of(&ReachControllerOptions::fine), set(&ReachControllerOptions::fine),
+                    "FinePhaseOptions (a copy): every reach runs 4.3's coarse then fine phase; None: one phase.");
 
   m.def("controller_options", &control::controller_options, py::arg("point"),
         "ReachControllerOptions whose ticks follow point()'s path with these PointOptions.");

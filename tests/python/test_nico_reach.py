@@ -110,6 +110,9 @@ def test_help_names_every_option():
         "--max-joint-step",
         "--confirm-arrival",
         "--head-compensation",
+        "--fine-phase",
+        "--fine-step-size",
+        "--from-encoders",
         "--neck-joints",
         "--neck-reference",
         "--reanchor-deg",
@@ -157,6 +160,13 @@ def test_bad_arguments_and_a_corrupt_model_fail_clearly(tmp_path, model_file):
         timeout=10,
     )
     assert out.returncode != 0 and "max_joint_step" in out.stderr, out.stderr
+    out = subprocess.run(
+        [BIN / "nico-reach", "--model", model_file, "--fine-phase", "50", "--point", "--lcm-url", "memq://"],
+        capture_output=True,
+        text=True,
+        timeout=10,
+    )
+    assert out.returncode == 1 and "--fine-phase and --point" in out.stderr, out.stderr
 
 
 def test_runs_alone_and_reports_json(model_file):

@@ -48,6 +48,18 @@ ReachController::ReachController(ForwardFn forward, JacobianFn jacobian, Eigen::
     if (o.null_space) throw std::invalid_argument("reach controller: the null-space term is not used with pointing");
     kept_ = kept_columns(*options_.pointing, d_);
   }
+  coarse_ = o;
+  if (options_.fine) {
+    if (options_.pointing) throw std::invalid_argument("reach controller: pointing has no fine phase");
+    ItgaOptions& f = options_.fine->itga;
+    if (f.limits.lower.size() == 0 && f.limits.upper.size() == 0) f.limits = o.limits;
+    detail::check_settings(f.step_size, f.max_steps, f.limits, d_);
+    if (!(f.damping >= 0.0) || !(f.tolerance >= 0.0) || !(f.max_joint_step >= 0.0))
+      throw std::invalid_argument(
+          "reach controller: the fine phase's damping, tolerance and max_joint_step must be >= 0");
+    if (!(options_.fine->switch_mm > 0.0)) throw std::invalid_argument("reach controller: switch_mm must be > 0");
+    coarse_.tolerance = options_.fine->switch_mm;
+  }
 }
 
 ReachController::ReachController(learning::Rbfn model, ReachControllerOptions options)
@@ -62,14 +74,17 @@ ReachController::ReachController(std::shared_ptr<const learning::Rbfn> model, Re
                                 std::to_string(model->output_dim()));
 }
 
-void ReachController::set_target(const Eigen::Vector3d& target_mm) {
-  if (!target_mm.allFinite()) {
+void ReachController::set_target(const Eigen::Vector3d& target_mm,
+                                 const std::optional<Eigen::Vector3d>& fine_target_mm) {
+  if (!target_mm.allFinite() || (fine_target_mm && !fine_target_mm->allFinite())) {
     target_.reset();
     moving_ = false;
     state_ = ReachState::kRejected;
     throw std::invalid_argument("reach controller: the target contains NaN or inf");
   }
   target_ = target_mm;
+  fine_target_ = fine_target_mm;
+  fine_phase_ = false;
   target_when_set_ = head_.to_model_frame(target_mm);
   moving_ = true;
   steps_ = 0;
@@ -97,7 +112,20 @@ Eigen::Vector3d ReachController::model_target() const {
 }
 
 bool ReachController::decides_on_observation() const {
-  return !options_.pointing && arrival_needs_observation(options_.itga);
+  return !options_.pointing && arrival_needs_observation(phase_options());
+}
+
+ReachTick ReachController::start_fine_phase() {
+  fine_phase_ = true;
+  if (fine_target_) {
+    target_ = fine_target_;
+    target_when_set_ = head_.to_model_frame(*target_);
+  }
+  steps_ = 0;
+  alpha_to_confirm_.reset();
+  if (decides_on_observation()) alpha_to_confirm_ = 0.0;  // as set_target: the first tick checks the tolerance
+  state_ = ReachState::kReaching;
+  return hold("");
 }
 
 void ReachController::clear_target() {
@@ -117,6 +145,7 @@ ReachTick ReachController::hold(std::string error) {
   last_.visual_feedback = false;
   last_.state = state_;
   last_.steps = steps_;
+  last_.fine_phase = fine_phase_;
   last_.error = std::move(error);
   return last_;
 }
@@ -147,18 +176,21 @@ ReachTick ReachController::iterate(const Eigen::VectorXd& theta_deg,
       }
       return hold("");
     }
-    const bool seen = perceived_hand && perceived_hand->allFinite();
+    const bool coarse = options_.fine.has_value() && !fine_phase_;  // blind: a perceived hand is not used
+    const bool seen = !coarse && perceived_hand && perceived_hand->allFinite();
     const Eigen::Vector3d x = seen ? head_.to_model_frame(*perceived_hand) : predict(forward_, theta_deg);
     const Eigen::Vector3d target = model_target();
-    const ItgaOptions& o = options_.itga;
+    const ItgaOptions& o = phase_options();
     if (alpha_to_confirm_) {  // whether the last step arrived, decided on this observation as itga() does
       const double alpha = *alpha_to_confirm_;
       alpha_to_confirm_.reset();
       if (itga_done(o, alpha, (target - x).norm())) {
+        if (coarse) return start_fine_phase();
         finish(ReachState::kConverged);
         return hold("");
       }
       if (steps_ >= o.max_steps) {
+        if (coarse) return start_fine_phase();
         finish(ReachState::kNotConverged);
         return hold("");
       }
@@ -191,7 +223,8 @@ ReachTick ReachController::iterate(const Eigen::VectorXd& theta_deg,
     } else {
       state_ = step.truncated ? ReachState::kPointing : ReachState::kReaching;
     }
-    ReachTick t = hold(seen || !perceived_hand ? "" : "perceived hand contains NaN or inf: ignored");
+    const bool bad_hand = !coarse && perceived_hand && !seen;
+    ReachTick t = hold(bad_hand ? "perceived hand contains NaN or inf: ignored" : "");
     t.moved = true;
     t.visual_feedback = seen;
     return t;

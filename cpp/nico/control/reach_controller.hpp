@@ -13,6 +13,7 @@
 #include "nico/control/head_compensation.hpp"
 #include "nico/control/itga.hpp"
 #include "nico/control/pointing.hpp"
+#include "nico/control/presets.hpp"
 #include "nico/learning/rbfn.hpp"
 
 namespace nico::control {
@@ -30,6 +31,15 @@ enum class ReachState : std::int8_t {
 /// "IDLE", "REACHING", "POINTING", "CONVERGED", "NOT_CONVERGED", "REJECTED".
 const char* to_string(ReachState state);
 
+/// §4.3's two resolutions in one reach: it starts blind on ReachControllerOptions::itga (the coarse phase; a
+/// perceived hand is not used) until f̃ predicts the hand within switch_mm of the target, or the coarse phase ran
+/// out of steps, then goes on with these settings, the perceived hand replacing f̃(θ), towards the target as seen
+/// at the finer resolution (set_target's second argument).
+struct FinePhaseOptions {
+  double switch_mm = 50.0;                       ///< the coarse phase's end [mm] (its tolerance)
+  ItgaOptions itga = presets::feedback_phase();  ///< the fine phase's steps; no limits given: the coarse ones
+};
+
 /// Settings of a ReachController.
 struct ReachControllerOptions {
   ItgaOptions itga;  ///< step size, step cap, damping, tolerance, joint limits, null-space term
@@ -38,6 +48,8 @@ struct ReachControllerOptions {
   /// How gyro samples (take_imu) rotate the target and the seen hand into the model's frame; without samples the
   /// rotation is the identity.
   HeadCompensationOptions head;
+  /// Set: every reach runs §4.3's coarse then fine phase (not with pointing).
+  std::optional<FinePhaseOptions> fine;
 };
 
 /// Settings under which the controller's ticks follow point()'s path with `point` (pointing on).
@@ -54,6 +66,7 @@ struct ReachTick {
   double distance = 0.0;               ///< ‖target − predicted‖ [mm] (0 without a target)
   double condition_number = 0.0;       ///< κ of the Jacobian used (J' when pointing)
   bool visual_feedback = false;        ///< the perceived hand replaced f̃(θ) as x̃ this tick (Eq. 4.13)
+  bool fine_phase = false;             ///< the reach is in its fine phase: the next tick uses a perceived hand
   std::string error;                   ///< why input was ignored this tick (empty when none was)
 };
 
@@ -65,10 +78,11 @@ class ReachController {
   explicit ReachController(learning::Rbfn model, ReachControllerOptions options = {});
   ReachController(std::shared_ptr<const learning::Rbfn> model, ReachControllerOptions options);
 
-  /// Starts a reach to x (mm, the current eye frame: the model's frame until the head turns). A non-finite target
-  /// throws std::invalid_argument and leaves the controller idle in state kRejected (no motion until the next good
-  /// target).
-  void set_target(const Eigen::Vector3d& target_mm);
+  /// Starts a reach to x (mm, the current eye frame: the model's frame until the head turns); with a fine phase,
+  /// `fine_target_mm` is the target as seen at the finer resolution, reached in that phase (default: x). A
+  /// non-finite target throws std::invalid_argument and leaves the controller idle in state kRejected (no motion
+  /// until the next good target).
+  void set_target(const Eigen::Vector3d& target_mm, const std::optional<Eigen::Vector3d>& fine_target_mm = {});
   /// Drops the target: idle, holding.
   void clear_target();
 
@@ -100,6 +114,10 @@ class ReachController {
   ReachTick iterate(const Eigen::VectorXd& theta_deg, const std::optional<Eigen::Vector3d>& perceived_hand);
   /// The target in the model's frame this tick (by options.head.scheme).
   Eigen::Vector3d model_target() const;
+  /// The steps' settings now: the coarse phase's (options.itga, ending at fine->switch_mm) or the fine phase's.
+  const ItgaOptions& phase_options() const { return fine_phase_ ? options_.fine->itga : coarse_; }
+  /// From the coarse to the fine phase: its target, its own step count; holding this tick.
+  ReachTick start_fine_phase();
   /// The last report with nothing new commanded, in the current state.
   ReachTick hold(std::string error);
   /// Ends the movement in a holding state.
@@ -115,6 +133,9 @@ class ReachController {
   std::vector<Eigen::Index> kept_;  // pointing: the columns kept when truncating
   ReachState state_ = ReachState::kIdle;
   std::optional<Eigen::Vector3d> target_;
+  std::optional<Eigen::Vector3d> fine_target_;  // the fine phase's target, as set
+  ItgaOptions coarse_;                          // options.itga, with the fine phase's switch as its tolerance
+  bool fine_phase_ = false;
   Eigen::Vector3d target_when_set_ = Eigen::Vector3d::Zero();  // R · target when it was set (kTargetWhenSet)
   HeadCompensator head_;
   std::string imu_error_;  // why the latest gyro sample since the last tick was ignored

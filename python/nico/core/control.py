@@ -24,6 +24,7 @@ from collections.abc import Callable, Sequence
 import numpy as np
 
 from nico._core import (
+    FinePhaseOptions,
     HeadCompensation,
     HeadCompensationOptions,
     ItgaOptions,
@@ -46,6 +47,7 @@ from nico._core import itga as _core_itga
 from nico._core import point as _core_point
 
 __all__ = [
+    "FinePhaseOptions",
     "HeadCompensation",
     "HeadCompensationOptions",
     "ItgaOptions",
@@ -186,6 +188,9 @@ class ReachController(_CoreReachController):
     :class:`TruncationOptions`) or off; ``fields`` are fields of :class:`ItgaOptions` or, with pointing,
     of :class:`TruncationOptions`. With a ``tolerance`` or ``confirm_arrival``, whether a step arrived is
     decided on the next tick's x~, which then holds (``CONVERGED``, ``moved`` False) or steps on.
+    With ``options.fine`` (a :class:`FinePhaseOptions`) every reach runs §4.3's two phases: blind on
+    ``options.itga`` until f~ predicts the hand within ``switch_mm``, then the fine steps with the perceived
+    hand towards ``set_target``'s ``fine_target``; ``tick.fine_phase`` says when to perceive the hand.
     ``take_imu(utime, rate, neck_deg)`` feeds head gyro samples: targets and the seen hand are then rotated
     into the frame the model learned (thesis Eq. 5.4, ``options.head``: :class:`HeadCompensationOptions`).
     """

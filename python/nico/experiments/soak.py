@@ -107,8 +107,8 @@ class TimedReacher(RobotReacher):
         self.clock = clock
         self.pipelines = {w: _TimedPipeline(p, clock) for w, p in self.pipelines.items()}
 
-    def _controller(self, step: float, tolerance: float, feedback: bool = False):
-        return _TimedController(super()._controller(step, tolerance, feedback), self.clock)
+    def _controller(self):
+        return _TimedController(super()._controller(), self.clock)
 
 
 def prepare(config: SoakConfig) -> tuple[TimedReacher, TickClock, dict]:

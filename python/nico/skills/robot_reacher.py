@@ -57,8 +57,8 @@ class RobotReachConfig:
     #: While the hand is hidden in the fine phase (near arrival the target ball covers it), x~ is where it was
     #: last seen moved on by f~'s prediction since, instead of f~(θ~) with all of the model's error.
     dead_reckoning: bool = True
-    #: Once seen, the target ball is taken out of the scene (the robot reaches for where it saw it): at arrival
-    #: the hand ball would sit inside it, hidden, and the last millimetres ran blind.
+    #: Once seen, the target ball is taken out of the scene (the robot reaches for where it saw it): at
+    #: arrival the hand ball would sit inside it, hidden, and the last millimetres ran blind.
     remove_seen_target: bool = True
     #: False: the fine phase runs blind too (x~ = f~(θ~) throughout; no image is rendered while reaching).
     feedback: bool = True
@@ -121,24 +121,29 @@ class RobotReacher:
         c = self.config
         self.gyro.turn(posture, c.neck_speed, settle_deg=0.05, max_ticks=c.neck_settle_ticks)
 
-    def _controller(self, step: float, tolerance: float, feedback: bool = False) -> control.ReachController:
-        """The coarse (blind) or, with ``feedback``, the fine phase's controller (presets.feedback_phase)."""
+    def _controller(self) -> control.ReachController:
+        """One reach's controller: §4.3's blind coarse phase, then the fine phase with the hand seen
+        (presets.feedback_phase at the fine step size), with the gyro's samples so far."""
+        c = self.config
         head = control.HeadCompensationOptions(
-            scheme=self.config.head_compensation,
-            eye_in_imu=self.eye_in_imu,
-            neck_reference_deg=self.neck_reference_deg,
+            scheme=c.head_compensation, eye_in_imu=self.eye_in_imu, neck_reference_deg=self.neck_reference_deg
         )
-        phase = control.ReachControllerOptions(head=head)
-        if feedback:
-            phase.itga = control.presets.feedback_phase()
+        fine = control.FinePhaseOptions(
+            switch_mm=c.switch_mm,
+            itga=control.presets.feedback_phase().replace(
+                step_size=c.fine_step,
+                max_steps=c.max_ticks,
+                tolerance=c.tolerance_mm,
+                redistribute_at_limits=True,
+            ),
+        )
         controller = control.ReachController(
             self.net,
             self.net,
             self.limits,
-            options=phase,
-            step_size=step,
-            max_steps=self.config.max_ticks,
-            tolerance=tolerance,
+            options=control.ReachControllerOptions(head=head, fine=fine),
+            step_size=c.coarse_step,
+            max_steps=c.max_ticks,
             redistribute_at_limits=True,
         )
         self.gyro.feed(controller)
@@ -198,27 +203,20 @@ class RobotReacher:
         # θ~ integrates the commands (Table 4.1): stepping from the encoders instead, each step is cancelled
         # by the servos' steady-state sag under gravity and the reach creeps to a stop short of the target.
         theta = self.theta_deg()
-        coarse = self._controller(c.coarse_step, c.switch_mm)
-        coarse.set_target(seen[0])
-        while ticks < c.max_ticks:
-            tick = self._tick(coarse, None, theta)
-            theta = tick.command if tick.moved else theta
-            ticks += 1
-            if tick.state != control.ReachState.REACHING:
-                break
-        fine = self._controller(c.fine_step, c.tolerance_mm, feedback=True)
-        fine.set_target(seen[1])
+        controller = self._controller()
+        controller.set_target(*seen)
         # the hand last seen [mm] and f~ there: while it is hidden, f~ carries it on from there
-        sighting = None
+        sighting, fine = None, False
         while ticks < c.max_ticks:
-            hand = self.perceive("hand_ball", c.fine_width) if c.feedback else None
+            hand = self.perceive("hand_ball", c.fine_width) if fine and c.feedback else None
             feedback_ticks += hand is not None
             if hand is not None:
                 sighting = (hand, self._predict(theta))
-            elif sighting is not None and c.dead_reckoning:
+            elif fine and sighting is not None and c.dead_reckoning:
                 hand = sighting[0] + self._predict(theta) - sighting[1]
-            tick = self._tick(fine, hand, theta)
+            tick = self._tick(controller, hand, theta)
             theta = tick.command if tick.moved else theta
+            fine = tick.fine_phase
             ticks += 1
             if tick.state != control.ReachState.REACHING:
                 break
@@ -233,7 +231,7 @@ class RobotReacher:
             "feedback_ticks": feedback_ticks,
             "state": tick.state.name,
             "perceived_distance_mm": float(tick.distance),
-            "head_rotation_deg": float(np.degrees(np.linalg.norm(rotation_vector(fine.head_rotation)))),
+            "head_rotation_deg": float(np.degrees(np.linalg.norm(rotation_vector(controller.head_rotation)))),
         }
 
     def point(self, target_world_m: np.ndarray) -> dict:

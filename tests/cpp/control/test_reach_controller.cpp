@@ -126,6 +126,51 @@ TEST(ReachController, ArrivalDecidedOnTheNextObservationAsInItga) {
   EXPECT_EQ(c.state(), ReachState::kConverged);
 }
 
+TEST(ReachController, TheFinePhaseFollowsTheBlindCoarsePhaseAsTwoItgaRunsDo) {
+  // §4.3: 10 mm steps blind (a perceived hand is ignored) until f~ predicts the hand within 50 mm, one tick
+  // holding at the switch, then 5 mm steps with the hand seen towards the fine target: the paths of itga() run
+  // blind with tolerance 50, then with the feedback phase's settings and the eye from where it ended.
+  const Arm arm;
+  Arm biased = arm;
+  biased.shoulder += Eigen::Vector3d(15, -10, 5);
+  const FeedbackFn eye = [&](const Eigen::VectorXd& q) { return std::optional<Eigen::Vector3d>(arm.forward(q)); };
+  ReachControllerOptions o = with_limits();
+  o.fine = FinePhaseOptions{};
+  const auto t = targets(arm, 2, 31);
+  const Eigen::Vector3d coarse_target = t[0], fine_target = t[0] + Eigen::Vector3d(2, -1, 1);
+  ItgaOptions coarse = o.itga;
+  coarse.tolerance = o.fine->switch_mm;
+  const ReachResult blind = itga(biased.f(), arm.J(), Arm::mid(), coarse_target, coarse);
+  ItgaOptions fine = o.fine->itga;
+  fine.limits = o.itga.limits;
+  const ReachResult seen = itga(biased.f(), arm.J(), blind.theta, fine_target, fine, eye);
+  ReachController c(biased.f(), arm.J(), 4, o);
+  c.set_target(coarse_target, fine_target);
+  Eigen::VectorXd theta = Arm::mid();
+  std::vector<ReachTick> first, second;
+  for (int i = 0; i < 1000 && c.state() == ReachState::kReaching; ++i) {
+    const ReachTick tick = c.tick(theta, eye(theta));  // the hand "seen" throughout: used only when fine
+    if (!tick.moved) continue;
+    (tick.fine_phase ? second : first).push_back(tick);
+    theta = tick.command;
+  }
+  ASSERT_EQ(static_cast<int>(first.size()), blind.steps);
+  for (const auto& tick : first) EXPECT_FALSE(tick.visual_feedback);
+  EXPECT_LT((first.back().command - blind.theta).norm(), 1e-9);
+  ASSERT_EQ(static_cast<int>(second.size()), seen.steps);
+  EXPECT_LT((second.back().command - seen.theta).norm(), 1e-9);
+  EXPECT_TRUE(second.back().visual_feedback);
+  EXPECT_EQ(c.state(), ReachState::kConverged);
+  EXPECT_LT((arm.forward(theta) - fine_target).norm(), o.fine->itga.step_size);
+  // a non-finite fine target is rejected like a target; pointing has no fine phase
+  EXPECT_THROW(c.set_target(coarse_target, Eigen::Vector3d(kNan, 0, 0)), std::invalid_argument);
+  EXPECT_EQ(c.state(), ReachState::kRejected);
+  ReachControllerOptions both = with_limits();
+  both.fine = FinePhaseOptions{};
+  both.pointing = TruncationOptions{};
+  EXPECT_THROW(ReachController(arm.f(), arm.J(), 4, both), std::invalid_argument);
+}
+
 TEST(ReachController, RejectsANonFiniteTargetAndStaysIdle) {
   const Arm arm;
   ReachController c(arm.f(), arm.J(), 4, with_limits());
