@@ -76,6 +76,8 @@
   </asset>
 
   <worldbody>
+    <!-- A third-person view for videos and stills (nico.robot.video), never the robot's: from the robot's right: the robot, the objects on the table and the caregiver. -->
+    <camera name="observer" pos="0.62 -1.75 1.5" xyaxes="1 0 0 0 0.3482 0.9374" fovy="45"/>
     <light name="key" pos="0.6 0.8 2.5" dir="-0.2 -0.3 -1" diffuse="0.6 0.6 0.6" specular="0.2 0.2 0.2"/>
     <light name="fill" pos="0.2 -1 2" dir="0.4 0.5 -1" diffuse="0.3 0.3 0.3" specular="0 0 0" castshadow="false"/>
     <geom name="floor" class="world" type="plane" size="0 0 0.05" material="floor"/>

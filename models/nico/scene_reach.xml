@@ -35,6 +35,8 @@
   </asset>
 
   <worldbody>
+    <!-- A third-person view for videos and stills (nico.robot.video), never the robot's: from the front right: the robot, its right arm's workspace and the targets. -->
+    <camera name="observer" pos="0.9239 -0.4635 1.319" xyaxes="0.342 0.9397 -0 -0.3971 0.1445 0.9063" fovy="45"/>
     <light name="key" pos="0.6 0.8 2.5" dir="-0.2 -0.3 -1" diffuse="0.6 0.6 0.6" specular="0.2 0.2 0.2"/>
     <light name="fill" pos="1.5 -1 2" dir="-0.6 0.4 -1" diffuse="0.3 0.3 0.3" specular="0 0 0" castshadow="false"/>
     <geom name="floor" class="world" type="plane" size="0 0 0.05" material="floor"/>

@@ -52,7 +52,7 @@ def visible_ball_postures(world, renderer, count, width=320, height=240, seed=7)
 
 def test_every_camera_renders_every_resolution_with_the_right_shape(renderer, world):
     set_posture(world)
-    assert renderer.camera_names == CAMERAS
+    assert renderer.camera_names == ["observer", *CAMERAS]  # the scene's third-person view, then the robot's
     assert sim.supported_resolutions() == [(80, 60), (160, 120), (320, 240), (640, 480)]
     assert renderer.offscreen_size[0] >= 640 and renderer.offscreen_size[1] >= 480
     for camera in CAMERAS:

@@ -6,18 +6,17 @@ import html
 import json
 import re
 import subprocess
-import sys
 
 import cv2
 import numpy as np
 import pytest
-from cli_output import json_line
+from cli_output import json_line, nico_command
+from nico.experiments import report, videos
 from nico.experiments.comparisons import TABLE
 
 
 def nico(*args, cwd):
-    command = [sys.executable, "-c", "from nico.cli.app import main; main()", *args]
-    return subprocess.run(command, capture_output=True, text=True, cwd=cwd)
+    return subprocess.run(nico_command(*args), capture_output=True, text=True, cwd=cwd)
 
 
 @pytest.fixture(scope="module")
@@ -97,6 +96,77 @@ def test_the_report_renders_in_headless_chromium(run, tmp_path):
         assert (folder / name).is_file()
         decoded = cv2.imdecode(np.frombuffer(base64.b64decode(data), np.uint8), cv2.IMREAD_COLOR)
         assert decoded is not None and decoded.shape == cv2.imread(str(folder / name)).shape
+
+
+#: Loads each clip, waits for its first frame, and writes what the browser decoded into <pre id="out">.
+CLIP_PROBE = """<!DOCTYPE html><html><head><base href="{base}"></head><body><pre id="out">{{}}</pre>{videos}
+<script>
+const out = {{}};
+for (const v of document.querySelectorAll("video")) {{
+  const src = v.getAttribute("src");
+  v.addEventListener("error", () => {{ out[src] = {{error: v.error ? v.error.code : -1}}; show(); }});
+  v.addEventListener("loadeddata", () => {{
+    const canvas = document.createElement("canvas");
+    [canvas.width, canvas.height] = [v.videoWidth, v.videoHeight];
+    const g = canvas.getContext("2d");
+    g.drawImage(v, 0, 0);
+    const rgba = g.getImageData(0, 0, canvas.width, canvas.height).data;
+    let sum = 0, squares = 0;
+    for (let i = 0; i < rgba.length; i += 4) {{
+      const y = (rgba[i] + rgba[i + 1] + rgba[i + 2]) / 3;
+      sum += y;
+      squares += y * y;
+    }}
+    const n = rgba.length / 4;
+    out[src] = {{duration: v.duration, readyState: v.readyState, width: v.videoWidth, height: v.videoHeight,
+                std: Math.sqrt(squares / n - (sum / n) ** 2)}};
+    show();
+  }});
+}}
+function show() {{ document.getElementById("out").textContent = JSON.stringify(out); }}
+</script></body></html>
+"""
+
+
+def test_the_reports_clips_play_in_headless_chromium(run, tmp_path):
+    folder, _ = run
+    page = (folder / "report.html").read_text()
+    assert page.index(f"data-file='{videos.STILL}'") < page.index("<h2")  # the still of the robot on top
+    shown = re.findall(
+        r"<video controls preload='metadata' src='([^']+)'></video><figcaption>([^<]+)</figcaption>", page
+    )
+    clips = {
+        f"{stage}/{c.file}": c
+        for stage, _ in report.STAGES.items()
+        for c in videos.read_manifest(folder / stage)
+    }
+    assert (
+        [src for src, _ in shown]
+        == list(clips)
+        == [
+            "babble/babbling.mp4",
+            "reach/blind_reach.mp4",
+            "reach/feedback_reach.mp4",
+            "point/pointing.mp4",
+            "joint_attention/joint_attention.mp4",
+        ]
+    )
+    assert [html.unescape(caption) for _, caption in shown] == [c.caption for c in clips.values()]
+    probe = tmp_path / "clips.html"
+    elements = "".join(f"<video preload='auto' muted src='{src}'></video>" for src in clips)
+    probe.write_text(CLIP_PROBE.format(base=folder.as_uri() + "/", videos=elements))
+    # file:// pages are each their own origin unless allowed: the canvas could not be read back otherwise
+    dom = chromium(
+        "--allow-file-access-from-files", "--virtual-time-budget=20000", "--dump-dom", probe.as_uri()
+    )
+    decoded = json.loads(html.unescape(re.search(r'<pre id="out">([^<]*)</pre>', dom)[1]))
+    for src, clip in clips.items():
+        seen = decoded[src]
+        assert seen["readyState"] >= 2, (src, seen)  # HAVE_CURRENT_DATA: a frame is decoded
+        assert seen["duration"] == pytest.approx(clip.seconds, abs=0.05), src
+        assert clip.seconds >= 2.0, src
+        assert (seen["width"], seen["height"]) == ((640 if src.startswith("joint") else 320), 240), src
+        assert seen["std"] > 10.0, src  # a picture of the scene, not a blank frame
 
 
 def test_resume_from_a_later_stage_reuses_the_earlier_results(run, tmp_path):

@@ -58,6 +58,11 @@ class AttendRun:
     camera_yaml: str | None = option(None, CAMERA_YAML_HELP)
     sample_delay: float = option(2.0, "Head pose taken this long after pointing completes [s].")
     window: str = option("fixed", "fixed: --sample-delay; learned: each caregiver's median delay.")
+    video: bool = option(
+        False,
+        "Also record one learning episode with the first caregiver as an MP4 clip: the foveal view with her "
+        "head direction as estimated beside the scene (listed in the run folder's videos.json).",
+    )
 
 
 @configured(AttendRun)
@@ -69,7 +74,7 @@ def attend(run: AttendRun, out: str | None, as_json: bool) -> None:
     completes is paired with the object. Then the caregiver looks at objects on her own and the robot
     answers by pointing. Reports the recognition rate, what the arm indicated, the social delays, the image
     head-pose error and the simulated collection time; writes metrics, config and the head-velocity curves
-    (Fig. 6.6)."""
+    (Fig. 6.6), and with --video the clip."""
     import time
 
     import numpy as np
@@ -77,6 +82,7 @@ def attend(run: AttendRun, out: str | None, as_json: bool) -> None:
     from rich.progress import Progress
 
     from nico.core.learning import ModelFileError, Rbfn
+    from nico.experiments import videos
     from nico.experiments.thesis_numbers import thesis
     from nico.skills.attention import embodied as ea
     from nico.skills.attention import protocols as ja
@@ -118,6 +124,9 @@ def attend(run: AttendRun, out: str | None, as_json: bool) -> None:
         result = ea.session(
             net, learners, run.train, run.test, run.seed, testers, attention, config, progress
         )
+        if run.video:
+            bar.update(task, description="recording an episode")
+            videos.joint_attention(videos.Videos(folder.path), net, run.seed, learners[0], attention, config)
     m = result["metrics"] | {"protocol": run.protocol, "wall_s": time.perf_counter() - start}
     claim = thesis(f"sec6_3_2_recognition.{THESIS_RATE[run.protocol]}")
     console.print(

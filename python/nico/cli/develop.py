@@ -21,6 +21,11 @@ class DevelopRun:
         DEFAULTS.seed, "Seed of the robot's power-on, the camera views, babbling and the targets."
     )
     quick: bool = option(DEFAULTS.quick, "A fast smoke run: 150 samples, 8+5 camera views, 25 targets.")
+    video: bool = option(
+        DEFAULTS.video,
+        "Record short MP4 clips (babbling, a blind and a feedback reach, pointing, a joint-attention "
+        "episode) into the stage folders; report.html shows them.",
+    )
     from_stage: str = option(
         STAGES[0], f"Resume at this stage of --out's run: {', '.join(STAGES)}.", "--from"
     )
@@ -33,7 +38,8 @@ def develop(run: DevelopRun, out: str | None, as_json: bool) -> None:
     pointing, then joint attention with five simulated caregivers (noisy-truth head pose) and on the robot
     itself, then set its forward model beside published peers at equal budgets of its own babbling. Every
     stage saves its results under --out/<stage>/ as it ends, so Ctrl-C keeps the finished stages and --from
-    resumes. Writes config.json, metrics.json, report.md and report.html."""
+    resumes. Writes config.json, metrics.json, report.md and report.html (a still of the robot and, unless
+    --no-video, the clips)."""
     from rich.console import Console
 
     from nico.experiments import report
@@ -45,7 +51,7 @@ def develop(run: DevelopRun, out: str | None, as_json: bool) -> None:
         raise typer.BadParameter("--from needs --out: the folder of the run to resume")
     console = Console(stderr=as_json)
     folder = RunFolder.create("develop", out)
-    config = DevelopConfig(seed=run.seed, quick=run.quick)
+    config = DevelopConfig(seed=run.seed, quick=run.quick, video=run.video)
     folder.write_config(record("develop", run) | {"used": config.effective()})
     start = time.perf_counter()
     with console.status("starting") as status:

@@ -11,6 +11,9 @@ from nico.experiments.run_folder import RunFolder
 from nico.skills.babbling import BabbleConfig
 
 BABBLING, REACHING = BabbleConfig(), ReachConfig()
+VIDEO_HELP = (
+    "Also record {what} on the simulated robot as MP4 clips (listed in the run folder's videos.json)."
+)
 
 
 @dataclasses.dataclass
@@ -28,6 +31,7 @@ class ReachRun:
     pointing_targets: int = option(REACHING.pointing_targets, "Out-of-reach targets for pointing.")
     target_seed: int = option(REACHING.seed, "Seed of the targets.")
     spread: float = option(REACHING.spread, "RBF spread [deg].")
+    video: bool = option(False, VIDEO_HELP.format(what="a blind and a feedback reach to one target"))
 
 
 @configured(ReachRun)
@@ -36,21 +40,18 @@ def reach(run: ReachRun, out: str | None, as_json: bool) -> None:
     blind ITGA in the four variants (Fig. 4.8) from the mid-range posture, 2 mm steps (Fig. 4.10), the §4.3
     protocol (10 mm blind until 50 mm, then 5 mm with the hand seen at 640x480), the neck-babbled model
     (blind and with feedback, Fig. 5.4) and pointing at out-of-reach targets (§5.2). Errors are where the
-    true arm ends [mm]. Writes config.json, metrics.json, the model and figures."""
+    true arm ends [mm]. Writes config.json, metrics.json, the model and figures (with --video, the clips)."""
     from rich.console import Console
     from rich.table import Table
 
-    from nico.experiments import reach_tests
+    from nico.experiments import reach_tests, videos
     from nico.experiments.thesis_numbers import thesis
+    from nico.skills.robot_reacher import RobotReachConfig
 
     console = Console(stderr=as_json)
     folder = RunFolder.create("reach", out)
-    base = dataset_or_babble(
-        run.dataset,
-        babble_config(run.samples, run.seed, run.width, run.perception, False, None),
-        console,
-        "babbling, head fixed",
-    )
+    babbling = babble_config(run.samples, run.seed, run.width, run.perception, False, None)
+    base = dataset_or_babble(run.dataset, babbling, console, "babbling, head fixed")
     neck_data = None
     if run.neck:
         neck_data = dataset_or_babble(
@@ -65,6 +66,10 @@ def reach(run: ReachRun, out: str | None, as_json: bool) -> None:
     folder.write_config(record("reach", run) | {"reach": config, "babbling": base.config})
     with console.status("reaching tests") as status:
         result = reach_tests.run(base, config, neck_data, progress=lambda s: status.update(s))
+        if run.video:
+            status.update("recording a blind and a feedback reach")
+            net = result["model"].net
+            videos.reaching(videos.Videos(folder.path), babbling, net, RobotReachConfig(), run.target_seed)
     files = reach_tests.write(result, folder.path)
     m = result["metrics"]
     folder.write_metrics(m)
@@ -113,6 +118,7 @@ class PointRun:
     target_seed: int = option(1, "Seed of the targets.")
     spread: float = option(REACHING.spread, "RBF spread [deg].")
     camera_yaml: str | None = option(None, CAMERA_YAML_HELP)
+    video: bool = option(False, VIDEO_HELP.format(what="one more point at an out-of-reach target"))
 
 
 @configured(PointRun)
@@ -121,12 +127,13 @@ def point(run: PointRun, out: str | None, as_json: bool) -> None:
     (OLS, knee margin), the target ball seen at 320x240, then the C++ ReachController lock-step at 10 Hz —
     blind ITGA that turns into shoulder-only steps once κ(J~) passes 30 or the reach stalls — with the motors
     following. Scored by the true arm line: the angle [deg] between shoulder -> hand and shoulder -> target.
-    Writes config.json and metrics.json."""
+    Writes config.json and metrics.json (and with --video, the clip)."""
     import time
 
     import numpy as np
     from rich.console import Console
 
+    from nico.experiments import videos
     from nico.skills.babbling import ready_robot
     from nico.skills.reaching import itga_protocols as reaching
     from nico.skills.robot_reacher import RobotReachConfig, RobotReacher, point_on_robot
@@ -146,6 +153,9 @@ def point(run: PointRun, out: str | None, as_json: bool) -> None:
             np.random.default_rng(run.target_seed),
             lambda k: status.update(f"pointing: target {k}/{run.targets}"),
         )
+        if run.video:
+            status.update("recording a point")
+            videos.pointing(videos.Videos(folder.path), config, model.net, reacher.config, run.target_seed)
     metrics = {
         **{f"pointing_{k}": v for k, v in result.items() if k != "angles_deg"},
         "hidden_units": model.net.num_centers,

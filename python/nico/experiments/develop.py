@@ -18,13 +18,14 @@ import numpy as np
 from nico.body.kinematics import ArmKinematics
 from nico.core import vision
 from nico.core.learning import Rbfn
-from nico.experiments import attention_figures, robot_reach
+from nico.experiments import attention_figures, robot_reach, videos
 from nico.experiments import reach_tests as reach_experiment
 from nico.experiments.peers import forward_models
 from nico.experiments.run_folder import RunFolder
 from nico.experiments.sweeps import make_executor
 from nico.robot import camera_calibration as cc
 from nico.robot import encoder_calibration as calib
+from nico.robot.video import still
 from nico.skills.attention import embodied as embodied_attention
 from nico.skills.attention import protocols as joint_attention
 from nico.skills.babbling import BabbleConfig, BabbleDataset, Babbler, ready_robot, simulated_robot
@@ -44,6 +45,9 @@ class DevelopConfig:
     stereo_views: int = 15
     targets: int = 100
     pointing_targets: int = 20
+    video: bool = (
+        True  #: short clips of babbling, reaching, pointing and joint attention (experiments.videos)
+    )
 
     def effective(self) -> DevelopConfig:
         if not self.quick:
@@ -74,6 +78,9 @@ class Development:
         path = self.folder / stage
         path.mkdir(parents=True, exist_ok=True)
         return path
+
+    def _videos(self, stage: str) -> videos.Videos:
+        return videos.Videos(self.stage_dir(stage), self.config.video)
 
     def _load(self, stage: str) -> dict:
         path = self.folder / stage / "metrics.json"
@@ -148,9 +155,14 @@ class Development:
             robot.calibrate()
         sim_before = robot.sim.time
         config = self._babble_config()
-        dataset = Babbler(config, robot).run(
-            lambda kept, attempts: self.say("babble", f"{kept}/{config.samples} samples, {attempts} postures")
-        )
+        babbler = Babbler(config, robot)
+        still(robot, self.folder / videos.STILL)
+        with self._videos("babble").clip("babbling", robot):
+            dataset = babbler.run(
+                lambda kept, attempts: self.say(
+                    "babble", f"{kept}/{config.samples} samples, {attempts} postures"
+                )
+            )
         dataset.save(self.stage_dir("babble") / "dataset.npz")
         return {
             "samples": len(dataset),
@@ -200,6 +212,14 @@ class Development:
         )
         reach_experiment.errors_figure(tests, self.stage_dir("reach") / "reach_errors.png")
         tests["on_robot"] = self._reach_on_robot(config)
+        self.say("reach", "recording a blind and a feedback reach")
+        videos.reaching(
+            self._videos("reach"),
+            self._babble_config(),
+            self._forward_model().net,
+            self._robot_config(),
+            config.seed + 4,
+        )
         return {
             **reach_experiment.headline_metrics(tests, config),
             "robot_reach_mean_error_mm": tests["on_robot"]["mean_mm"],
@@ -212,8 +232,10 @@ class Development:
         """The calibrated simulated robot (readied now if this run resumed past babbling) with the model."""
         if self.robot is None or not self.robot.calibrated:
             self.robot = ready_robot(self._babble_config(), self.robot)
-        config = RobotReachConfig(camera_yaml=self._calibration())
-        return RobotReacher(self.robot, self._forward_model().net, config)
+        return RobotReacher(self.robot, self._forward_model().net, self._robot_config())
+
+    def _robot_config(self) -> RobotReachConfig:
+        return RobotReachConfig(camera_yaml=self._calibration())
 
     def _reach_on_robot(self, config: reach_experiment.ReachConfig) -> dict:
         """§4.3 on the simulated robot: motors follow the ReachController, cameras see target and hand."""
@@ -246,6 +268,14 @@ class Development:
         }
         self.say("point", "pointing on the robot")
         tests["on_robot"] = self._point_on_robot(config)
+        self.say("point", "recording a point")
+        videos.pointing(
+            self._videos("point"),
+            self._babble_config(),
+            self._forward_model().net,
+            self._robot_config(),
+            config.seed + 5,
+        )
         return {
             **reach_experiment.headline_metrics(tests, config),
             "robot_pointing_max_angle_deg": tests["on_robot"]["max_deg"],
@@ -280,17 +310,25 @@ class Development:
         """§6.3.2's same-subject protocol on the simulated robot itself (nico attend): motors, the objects
         located in the peripheral images, every frame of the caregiver's head rendered and estimated."""
         train, test = (10, 3) if self.requested.quick else (100, 20)
+        config = embodied_attention.EmbodiedConfig(camera_yaml=self._calibration())
         result = embodied_attention.session(
             self._forward_model().net,
             ["dan"],
             train,
             test,
             self.config.seed,
-            config=embodied_attention.EmbodiedConfig(camera_yaml=self._calibration()),
+            config=config,
             progress=lambda what, k, n: self.say("joint_attention", f"on the robot: {what} {k}/{n}"),
         )
         folder = self.stage_dir("joint_attention")
         attention_figures.velocity_figure(result["episodes"], 20, folder / "head_velocity.png")
+        self.say("joint_attention", "recording an episode")
+        videos.joint_attention(
+            self._videos("joint_attention"),
+            self._forward_model().net,
+            self.config.seed,
+            config=config,
+        )
         return result["metrics"]
 
     def _peers(self) -> dict:

@@ -1,4 +1,5 @@
-"""The report of a `nico develop` run: report.md and a self-contained report.html (figures inlined)."""
+"""The report of a `nico develop` run: report.md and report.html, with its figures and the still of the robot
+inlined and its clips (experiments.videos) linked by relative paths."""
 
 from __future__ import annotations
 
@@ -6,7 +7,7 @@ import base64
 import html
 from pathlib import Path
 
-from nico.experiments import comparisons
+from nico.experiments import comparisons, videos
 
 #: Per stage, what it does; its rows are comparisons.toml's group ``develop.<stage>``.
 STAGES = {
@@ -68,6 +69,11 @@ def _sections(results: dict, folder: Path) -> list[dict]:
                 ],
                 "ratios": [(name, _fmt(value)) for name, value in metrics.get("ratios", {}).items()],
                 "figures": figures,
+                "videos": [
+                    (f"{stage}/{clip.file}", clip.caption)
+                    for clip in videos.read_manifest(folder / stage)
+                    if (folder / stage / clip.file).is_file()
+                ],
             }
         )
     return sections
@@ -94,6 +100,8 @@ def write(results: dict, summary: dict, folder: Path) -> dict[str, Path]:
         f"{summary['wall_s']:.1f} s wall time on this machine.",
         "",
     ]
+    if (folder / videos.STILL).is_file():
+        md += [f"![Nico in its scene as babbling starts]({videos.STILL})", ""]
     for s in sections:
         md += [f"## {s['stage']}: {s['what']}", "", f"Status: {s['status']}.{_times(s)}", ""]
         if s["rows"]:
@@ -105,6 +113,7 @@ def write(results: dict, summary: dict, folder: Path) -> dict[str, Path]:
             md += [f"| {name} | {value} |" for name, value in s["ratios"]]
             md.append("")
         md += [f"![{fig}]({fig})" for fig in s["figures"]]
+        md += [f"- [{file}]({file}): {caption}" for file, caption in s["videos"]]
         md.append("")
     paths = {"markdown": folder / "report.md", "html": folder / "report.html"}
     paths["markdown"].write_text("\n".join(md))
@@ -112,10 +121,21 @@ def write(results: dict, summary: dict, folder: Path) -> dict[str, Path]:
     return paths
 
 
+def _inlined(folder: Path, name: str, alt: str) -> str:
+    """An <img> of the PNG ``folder/name``, inlined."""
+    data = base64.b64encode((folder / name).read_bytes()).decode("ascii")
+    return (
+        f"<img alt='{html.escape(alt)}' data-file='{html.escape(name)}' src='data:image/png;base64,{data}'>"
+    )
+
+
 def _html(sections: list[dict], summary: dict, folder: Path) -> str:
     e = html.escape
-    body = [
-        "<h1>Nico development report</h1>",
+    body = ["<h1>Nico development report</h1>"]
+    if (folder / videos.STILL).is_file():
+        still = _inlined(folder, videos.STILL, "Nico in its scene as babbling starts")
+        body.append(f"<figure>{still}<figcaption>Nico in its scene as babbling starts.</figcaption></figure>")
+    body += [
         f"<p>Seed {summary['seed']}{' (quick)' if summary['quick'] else ''}: "
         f"<span id='samples_total'>{summary['samples_total']}</span> samples, "
         f"<span id='sim_s'>{summary['sim_s']:.0f}</span> s simulated, "
@@ -138,13 +158,16 @@ def _html(sections: list[dict], summary: dict, folder: Path) -> str:
             body.append("<table class='ratios'><tr><th>ratio</th><th>value</th></tr>")
             body += [f"<tr><td>{e(name)}</td><td>{e(value)}</td></tr>" for name, value in s["ratios"]]
             body.append("</table>")
-        for fig in s["figures"]:
-            data = base64.b64encode((folder / fig).read_bytes()).decode("ascii")
-            image = f"<img alt='{e(fig)}' data-file='{e(fig)}' src='data:image/png;base64,{data}'>"
-            body.append(f"<figure>{image}</figure>")
+        body += [f"<figure>{_inlined(folder, fig, fig)}</figure>" for fig in s["figures"]]
+        body += [
+            f"<figure><video controls preload='metadata' src='{e(file)}'></video>"
+            f"<figcaption>{e(caption)}</figcaption></figure>"
+            for file, caption in s["videos"]
+        ]
     style = (
         "body{font-family:sans-serif;max-width:60em;margin:2em auto;padding:0 1em}"
-        "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:.2em .6em}img{max-width:100%}"
+        "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:.2em .6em}"
+        "img,video{max-width:100%}"
     )
     return (
         "<!DOCTYPE html><html><head><meta charset='utf-8'><title>Nico development report</title>"

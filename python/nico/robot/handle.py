@@ -27,6 +27,8 @@ class Robot:
         self.table = table or calib.joint_table()
         self.calibration = joints
         self.sim = None  # the Simulator, for simulated robots (scene control and ground truth)
+        #: Called after every tick (e.g. nico.robot.video.Clip recording a frame); they only observe.
+        self.tick_hooks: list[Callable[[], None]] = []
 
     @classmethod
     def simulated(cls, scene: str = "reach", seed: int = 0, real_time: bool = False, **sim_options) -> Robot:
@@ -64,6 +66,8 @@ class Robot:
     def tick(self, ticks: int = 1) -> None:
         for _ in range(ticks):
             self.driver.tick()
+            for hook in list(self.tick_hooks):
+                hook()
 
     def tick_until_still(
         self,

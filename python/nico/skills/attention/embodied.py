@@ -140,6 +140,11 @@ class EmbodiedRobot:
         self.robot.tick(20)
 
     @property
+    def head_estimate(self) -> np.ndarray | None:
+        """The caregiver's head direction as last estimated from the foveal image (eye frame), or None."""
+        return self._last_pose
+
+    @property
     def time_s(self) -> float:
         return self.robot.sim.time
 
