@@ -5,12 +5,14 @@ import base64
 import html
 import json
 import re
+import shutil
 import subprocess
 
 import cv2
 import numpy as np
 import pytest
 from cli_output import json_line, nico_command
+from nico.cli.rerun import differences
 from nico.experiments import report, videos
 from nico.experiments.comparisons import TABLE
 
@@ -167,6 +169,26 @@ def test_the_reports_clips_play_in_headless_chromium(run, tmp_path):
         assert clip.seconds >= 2.0, src
         assert (seen["width"], seen["height"]) == ((640 if src.startswith("joint") else 320), 240), src
         assert seen["std"] > 10.0, src  # a picture of the scene, not a blank frame
+
+
+@pytest.mark.slow
+def test_the_clips_change_no_metric(run, tmp_path):
+    """The run again from babbling on without clips, on the same calibrations (the cameras stage's OpenCV
+    calibration may differ in its last digits from run to run): every metric the same but the times."""
+    folder, metrics = run
+    again = tmp_path / "again"
+    again.mkdir()
+    for name in ("calibrate", "cameras"):
+        shutil.copytree(folder / name, again / name)
+    out = nico(
+        "develop", "--quick", "--no-video", "--out", str(again), "--from", "babble", "--json", cwd=tmp_path
+    )
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert not list(again.glob("*/*.mp4")) and not list(again.glob("*/videos.json"))
+    stages = json_line(out.stdout)["stages"]
+    timing = re.compile(r"fit_s|time")  # the peers' fit and prediction times, beside rerun's VOLATILE keys
+    changed = [d for d in differences(metrics["stages"], stages) if not timing.search(d.rsplit(": ", 1)[0])]
+    assert changed == [f"{name}.resumed: 'missing' -> True" for name in ("calibrate", "cameras")]
 
 
 def test_resume_from_a_later_stage_reuses_the_earlier_results(run, tmp_path):

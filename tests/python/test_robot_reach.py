@@ -41,6 +41,19 @@ def test_the_robot_reaches_seen_targets_with_visual_feedback(reacher):
     assert np.all(theta >= reacher.limits[:, 0] - 1.0) and np.all(theta <= reacher.limits[:, 1] + 1.0)
 
 
+def test_a_blind_reach_never_looks_at_the_hand_and_feedback_improves_on_it(reacher):
+    arm = ArmKinematics()
+    _, postures = reaching.visible_targets(
+        arm, vision.peripheral_rig_from_model(320, 240), 1, np.random.default_rng(5), border_margin_px=30.0
+    )
+    target = target_positions(arm, postures)[0]
+    blind = RobotReacher(reacher.robot, reacher.net, RobotReachConfig(feedback=False)).reach(target)
+    assert blind["seen"] and blind["feedback_ticks"] == 0
+    assert blind["state"] == "CONVERGED" and blind["perceived_distance_mm"] < 10.0  # within a step on f~
+    assert blind["error_mm"] < 5.0  # Fig. 4.8's bound for blind ITGA
+    assert reacher.reach(target)["error_mm"] < blind["error_mm"]  # seeing the hand takes out f~'s error
+
+
 def test_the_robot_points_along_the_shoulder_target_line(reacher):
     result = point_on_robot(reacher, 3, np.random.default_rng(7))
     assert result["targets"] == 3
