@@ -126,3 +126,17 @@ def test_the_caregiver_follows_the_robots_arm_to_the_object_it_indicates(tmp_pat
     for number in range(12):
         episode = ja.learning_episode(care, config, rng, PointingEvents(), number)
         assert episode.looked_at == points[episode.pointed_at][0]
+
+
+def test_fig6_9_plots_the_mixed_run_whose_rate_the_protocol_reports(tmp_path):
+    from nico.experiments import sweeps
+    from nico.experiments.thesis import attention
+
+    config = sweeps.AttentionSweepConfig(seeds=(0,), variants=("thesis",))
+    metrics, figure = attention.fig6_9(config, 0, tmp_path / "fig6_9.png")
+    rate = ja.mixed_rate(
+        dataclasses.replace(config.attention, **ja.LEARNER_VARIANTS["thesis"]), 0, list(SUBJECTS)
+    )
+    assert metrics["test_samples"] == 100 and metrics["rate"] == rate
+    assert metrics["misclassified"] == round(100 * (1 - rate))
+    assert figure.is_file()

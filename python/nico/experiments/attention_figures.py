@@ -1,5 +1,5 @@
 """The joint-attention figures: social delays (Fig. 6.7), head-velocity curves (Fig. 6.6), head-pose samples
-(Fig. 6.8)."""
+(Fig. 6.8), the mixed test set as the learner places it on the table (Fig. 6.9)."""
 
 from __future__ import annotations
 
@@ -9,6 +9,7 @@ import numpy as np
 
 from nico.experiments.figures import pyplot, save_figure
 from nico.experiments.thesis_numbers import thesis
+from nico.skills.attention.caregiver import OBJECTS_MM
 from nico.skills.attention.embodied import Episode
 from nico.skills.attention.protocols import OBJECT_NAMES
 
@@ -74,4 +75,37 @@ def samples_figure(samples: dict, path):
     axes[0].legend(fontsize=7, title="object")
     fig.suptitle("Head poses from rendered frames (Fig. 6.8)")
     fig.tight_layout()
+    return save_figure(fig, path)
+
+
+def table_figure(predicted_xz: np.ndarray, answers: list[str], truth: list[str], path):
+    """Fig. 6.9: each test head pose mapped by the learner onto the table's X–Z plane [mm], shaded by the
+    nearest object (the answer), a diamond where that is not the object looked at; the objects as red
+    crosshairs. X runs right to left, as the robot faces the table (Fig. 6.2's layout)."""
+    plt = pyplot()
+    palette = [c for k, c in enumerate(plt.get_cmap("tab10").colors) if k != 3]  # red marks the objects
+    colours = dict(zip(OBJECT_NAMES, palette, strict=False))
+    wrong = np.array([a != t for a, t in zip(answers, truth, strict=True)])
+    fig, ax = plt.subplots(figsize=(6, 4.6))
+    for name in OBJECT_NAMES:
+        for miss, marker in ((False, "o"), (True, "D")):
+            rows = np.array([a == name for a in answers]) & (wrong == miss)
+            if rows.any():
+                ax.scatter(
+                    *predicted_xz[rows].T, s=22, marker=marker, color=colours[name], edgecolor="k", lw=0.5
+                )
+    for name in OBJECT_NAMES:
+        x, _, z = OBJECTS_MM[name]
+        ax.plot(x, z, "r+", ms=16, mew=2)
+        ax.annotate(name, (x, z), textcoords="offset points", xytext=(8, 6), color="r", fontsize=9)
+    ax.scatter([], [], marker="D", color="0.5", edgecolor="k", label=f"misclassified ({wrong.sum()})")
+    ax.scatter([], [], marker="o", color="0.5", edgecolor="k", label=f"recognised ({(~wrong).sum()})")
+    ax.invert_xaxis()
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set(
+        xlabel="X on the table [mm] (robot's left ←)",
+        ylabel="Z, away from the robot [mm]",
+        title=f"Mixed test set of {len(truth)} on the table (Fig. 6.9)",
+    )
+    ax.legend(fontsize=8, loc="lower right")
     return save_figure(fig, path)

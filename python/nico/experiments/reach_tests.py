@@ -15,6 +15,7 @@ import numpy as np
 
 from nico.body.kinematics import ArmKinematics
 from nico.core import control, model_selection, vision
+from nico.experiments import pointing_step, straight_and_curved
 from nico.experiments.figures import pyplot, save_figure
 from nico.experiments.thesis_numbers import thesis
 from nico.skills.babbling import BabbleDataset
@@ -165,6 +166,10 @@ def run(
     tests["cross_validated_model"] = cross_validated_blind(dataset, width, config)
     say("pointing at out-of-reach targets")
     tests["pointing"], pointing_paths = pointing_tests(model, config)
+    say("Fig. 5.9: pointing's shoulder phase with the step size held and shortened")
+    far = np.array([t for _, t in pointing_paths["blind"]])
+    step_runs = pointing_step.run(model.net, ArmKinematics(), far)
+    tests["pointing_step"] = step_runs["metrics"]
     say("reachable-or-not classifier")
     tests["reachability"] = reachability.evaluate(
         model.net,
@@ -178,6 +183,11 @@ def run(
         rig = vision.peripheral_rig_from_model(width)
         neck = _neck_tests(neck_dataset, ArmKinematics(), rig, config, np.random.default_rng(config.seed + 2))
         tests["neck"] = neck["metrics"]
+        say("Fig. 5.4: the head-fixed model's feedback reaches at the neck test's targets")
+        neck["head_fixed"] = straight_and_curved.feedback_paths(
+            model.net, ArmKinematics(), rig, neck["targets"]
+        )
+        tests["fig5_4"] = straight_and_curved.compare(neck["head_fixed"], neck["guided"])
 
     metrics = {
         **model_metrics(model, dataset),
@@ -194,6 +204,7 @@ def run(
         "paths": paths,
         "neck": neck,
         "pointing_paths": pointing_paths,
+        "pointing_step": step_runs,
     }
 
 
@@ -260,11 +271,7 @@ def _neck_tests(
     model = reaching.train_forward_model(dataset.theta_deg, dataset.x_start_frame_mm, config.spread)
     targets, _ = reaching.visible_targets(arm, rig, config.targets, rng)
     blind = [reaching.reach(model.net, arm, t, "f~J~", config.step_size) for t in targets]
-    feedback = reaching.analytic_feedback(arm, rig)
-    guided = [
-        reaching.reach(model.net, arm, t, "f~J~", 1.0, feedback=feedback, max_steps=1000) for t in targets
-    ]
-    curvature = [reaching.path_curvature([arm(th) for th in r.path]) for r in guided]
+    guided = straight_and_curved.feedback_paths(model.net, arm, rig, targets)
     # The 9-input variant (θarm, θgyro) -> x in the current eye frame, compared by held-out RMSE.
     inputs9 = np.hstack([dataset.theta_deg, np.degrees(dataset.head_rotation)])
     half = len(dataset) // 2
@@ -283,16 +290,16 @@ def _neck_tests(
             "samples": len(dataset),
             "hidden_units": model.net.num_centers,
             "blind": _summary(reaching.final_errors(arm, blind, targets)),
-            "feedback": _summary(reaching.final_errors(arm, guided, targets)),
-            "feedback_curvature_median": float(np.median(curvature)),
+            "feedback": _summary(np.asarray(guided["errors_mm"])),
+            "feedback_curvature_median": float(np.median(guided["curvature"])),
             "gyro_rotation_error_deg_mean": float(
                 np.degrees(np.linalg.norm(dataset.head_rotation - dataset.true_head_rotation, axis=1)).mean()
             ),
             "heldout_rmse_6input_mm": float(rmse6),
             "heldout_rmse_9input_mm": float(rmse9),
         },
-        "paths": [np.array([arm(th) for th in r.path]) for r in guided[:10]],
-        "blind_paths": [np.array([arm(th) for th in r.path]) for r in blind[:10]],
+        "guided": guided,
+        "targets": targets,
     }
 
 
@@ -338,18 +345,6 @@ def errors_figure(tests: dict, path: Path) -> Path:
     return save_figure(fig, path)
 
 
-def neck_figure(neck: dict, path: Path) -> Path:
-    """Hand paths of the neck-babbled model seen from above: blind and with visual feedback (Fig. 5.4)."""
-    plt = pyplot()
-    fig, ax = plt.subplots(figsize=(5, 4))
-    for blind, guided in zip(neck["blind_paths"], neck["paths"], strict=True):
-        ax.plot(blind[:, 0], blind[:, 2], color="0.6", lw=1)
-        ax.plot(guided[:, 0], guided[:, 2], color="C0", lw=1)
-    ax.set(xlabel="x [mm]", ylabel="z [mm]", title="Neck-babbled model: blind (grey), feedback (Fig. 5.4)")
-    ax.set_aspect("equal")
-    return save_figure(fig, path)
-
-
 def pointing_figure(paths: dict, shoulder: np.ndarray, path: Path) -> Path:
     """Figs. 5.8/5.9: the angle between the arm line and the shoulder-target line along every pointing
     movement, aimed and as Eq. 5.9 has it, and the first movement's hand path about that line."""
@@ -388,6 +383,11 @@ def _figures(result: dict, folder: Path) -> dict[str, Path]:
             result["pointing_paths"], ArmKinematics().shoulder_mm(), folder / "pointing.png"
         ),
     }
-    if result["neck"] is not None:
-        out["fig_neck_paths"] = neck_figure(result["neck"], folder / "neck_paths.png")
+    out["fig5_9"] = pointing_step.figure(result["pointing_step"], folder / "fig5_9.png")
+    neck = result["neck"]
+    if neck is not None:
+        i = straight_and_curved.representative(neck["head_fixed"], neck["guided"])
+        out["fig5_4"] = straight_and_curved.figure(
+            neck["head_fixed"], neck["guided"], ArmKinematics(), neck["targets"][i], i, folder / "fig5_4.png"
+        )
     return out

@@ -134,11 +134,11 @@ def _rig(width: int) -> vision.StereoRig:
 
 
 def seen_postures(
-    count: int, widths: Sequence[int], rng: np.random.Generator
+    count: int, widths: Sequence[int], rng: np.random.Generator, arm: ArmKinematics | None = None
 ) -> tuple[np.ndarray, np.ndarray]:
-    """``count`` random arm postures [deg] whose ball both cameras see at every width (quantised), with the
-    true ball positions [mm]: the samples babbling would keep."""
-    arm = _arm()
+    """``count`` random postures [deg] of ``arm`` (the six-joint arm unless given) whose ball both cameras
+    see at every width (quantised), with the true ball positions [mm]: the samples babbling would keep."""
+    arm = arm or _arm()
     thetas, points = [], []
     while sum(len(t) for t in thetas) < count:
         theta = arm.random_posture_deg(rng, 4 * count)

@@ -3,6 +3,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from nico.experiments import attention_figures, sweeps
@@ -22,6 +24,7 @@ def run(ctx: Context) -> Outcome:
         np.array(result["delays"]["measured"]), folder / "social_delay.png"
     )
     m = result["metrics"]
+    m["fig6_9"], fig69 = fig6_9(config, ctx.seed, folder / "fig6_9_mixed_test_set.png")
     rates = m["variants"]["thesis"]
     runs = f"{len(seeds)} seed(s), ±95 % interval"
     a = config.attention
@@ -51,4 +54,22 @@ def run(ctx: Context) -> Outcome:
         notes[f"attention.{key}"] = f"± {rates[key]['ci95']:.2f}, {runs}; {caveat}" + (
             above if beyond else ""
         )
-    return Outcome(m, notes, [figure])
+    notes["attention.fig6_9_misclassified"] = (
+        f"{m['fig6_9']['misclassified']} of 100 misclassified (the thesis's "
+        f"{thesis('sec6_3_2_recognition.fig6_9_misclassified_of_100')}) in the mixed run of seed {ctx.seed} "
+        "(thesis variant) plotted in fig6_9_mixed_test_set.png; over "
+        f"{len(seeds)} seed(s) the mixed rate's complement is {100 * (1 - rates['mixed']['mean']):.1f} of 100"
+    )
+    return Outcome(m, notes, [figure, fig69])
+
+
+def fig6_9(config: sweeps.AttentionSweepConfig, seed: int, path) -> tuple[dict, object]:
+    """Fig. 6.9: one mixed run's test set (the thesis variant) as the learner places it on the table."""
+    attention = dataclasses.replace(config.attention, **joint_attention.LEARNER_VARIANTS["thesis"])
+    train, (truth, inputs) = joint_attention.mixed_sets(attention, seed, list(config.subjects))
+    learner = joint_attention.fit_learner(train, attention)
+    answers = learner.answer(inputs)
+    wrong = sum(a != t for a, t in zip(answers, truth, strict=True))
+    figure = attention_figures.table_figure(learner.net.predict(inputs), answers, truth, path)
+    rate = 1.0 - wrong / len(truth)
+    return {"misclassified": int(wrong), "test_samples": len(truth), "rate": rate, "seed": seed}, figure

@@ -193,7 +193,7 @@ def more_curved(a: dict, b: dict) -> dict:
     return {"fraction": more / n, "sign_test_p": sign_test_p(more, n)}
 
 
-def _paired_note(paired: dict) -> str:
+def paired_note(paired: dict) -> str:
     return (
         f"more curved on {paired['fraction']:.0%} of the targets (sign test p = {paired['sign_test_p']:.2g})"
     )
@@ -276,7 +276,7 @@ def run(ctx: Context) -> Outcome:
             f"{samples}; largest deviation from the start-end chord over its length, true hand path"
         ),
         "neck.curvature_enlarged": (
-            f"{_paired_note(metrics['fig5_5_more_curved'])}; both models babbled with the same seed (the "
+            f"{paired_note(metrics['fig5_5_more_curved'])}; both models babbled with the same seed (the "
             "same arm postures), only the neck's range differs"
         ),
     }
@@ -284,7 +284,7 @@ def run(ctx: Context) -> Outcome:
     for s in LARGER_STEPS_MM:
         paired, run_s = metrics[f"fig5_6_more_curved_step{s:g}"], summaries[f"normal_step{s:g}"]
         notes[f"neck.curvature_step{s:g}"] = (
-            f"{_paired_note(paired)}; against {normal_c:.4f} at {STEP_MM:g} mm; median path over chord "
+            f"{paired_note(paired)}; against {normal_c:.4f} at {STEP_MM:g} mm; median path over chord "
             f"length {run_s['length_ratio_median']:.3f} against {base['length_ratio_median']:.3f}; "
             f"mean final error {run_s['final_error_mean_mm']:.2f} mm"
         )

@@ -10,7 +10,8 @@ from pathlib import Path
 
 import numpy as np
 
-from nico.experiments import sweeps
+from nico.core import vision
+from nico.experiments import sweeps, wrists_frozen
 from nico.experiments.figures import pyplot, save_figure
 from nico.experiments.thesis import Context, Outcome
 
@@ -42,6 +43,16 @@ def run(ctx: Context) -> Outcome:
         _random_figure(config, s, folder / "fig4_7_random_centres.png"),
     ]
     knee = s["margin"]["160"]["400"]  # the knee the comparisons' rbfn.knee row reads
+    s["stereo_rms_mm"] = rms = stereo_rms(config)
+    gap = rms["160"] - rms["320"]
+    s["stereo_rms_160_minus_320_mm"] = gap
+    wrists_config = wrists_frozen.WristsConfig(sets=3 if ctx.quick else 40, seed=ctx.seed)
+    ctx.status(f"rbfn: wrists frozen, {len(wrists_config.sizes_4dof)} set sizes x {wrists_config.sets} sets")
+    wrists = wrists_frozen.sweep(wrists_config, ctx.executor, ctx.progress)
+    sweeps.write_result(wrists, folder / "wrists_frozen.json")
+    s["wrists_frozen"] = {k: v for k, v in wrists.items() if k != "tasks"}
+    figures.append(wrists_frozen.figure(wrists, folder / "sec5_1_wrists_frozen_samples.png"))
+    optima = {w: [v["optimal_margin_mm"] for v in s["margin"][w].values()] for w in ("160", "320")}
     sets = f"{config.sets} random sets per point"
     notes = {
         "rbfn.optimal_spread": (
@@ -50,8 +61,22 @@ def run(ctx: Context) -> Outcome:
             + "; the grid is coarse and small sets prefer wider Gaussians"
         ),
         "rbfn.optimal_margin_by_resolution": (
-            "mean over the set sizes; analytic stereo error only (no blob-centroid error), which is smaller "
-            "than a real camera's, so the optimal margins are small at both resolutions"
+            "mean over the set sizes; the optimal margin (a training RMSE) rises with the set size towards "
+            f"the training positions' stereo error (3-D RMS {rms['160']:.2f} mm at 160x120, "
+            f"{rms['320']:.2f} at 320x240; optima {', '.join(f'{m:g}' for m in optima['160'])} and "
+            f"{', '.join(f'{m:g}' for m in optima['320'])} mm "
+            f"over the sizes), so the gap approaches their difference, {gap:.2f} mm with our cameras. The "
+            "thesis simulated stereo error alone too: its gap above 2 mm implies a larger stereo error at "
+            "160x120 than our cameras' (their baseline, field of view and distance to the arm)"
+        ),
+        "rbfn.stereo_rms_gap": (
+            "the analytic stereo error of the held-out postures, 3-D RMS over "
+            f"{config.test_points} postures seen at both resolutions"
+        ),
+        "rbfn.wrists_frozen_samples": (
+            f"{wrists_config.sets} sets per size, perceived at {wrists_config.width}x240, knee margin; the "
+            f"six-joint arm's held-out RMSE at 400 is {wrists['rmse_6dof_at_400_mm']:.2f} mm; 400 over "
+            f"ours is {_ratio(wrists['sample_ratio'])} (the thesis: triples)"
         ),
         "rbfn.400_over_800": (
             "the model, not the perception, limits 400 samples: trained on the true positions it is still "
@@ -65,6 +90,22 @@ def run(ctx: Context) -> Outcome:
         "rbfn.random_centres": f"same count of centres drawn from the training inputs, {sets}",
     }
     return Outcome({"config": result["config"], **{k: v for k, v in s.items()}}, notes, figures)
+
+
+def stereo_rms(config: sweeps.RbfnSweepConfig) -> dict[str, float]:
+    """The analytic stereo error of postures seen at every width, 3-D RMS [mm] per width."""
+    _, truth = sweeps.seen_postures(
+        config.test_points, config.widths, np.random.default_rng([config.seed, 3])
+    )
+    out = {}
+    for w in config.widths:
+        perceived = vision.perception_errors(vision.peripheral_rig_from_model(w), truth)["perceived_mm"]
+        out[str(w)] = float(np.sqrt(np.mean(np.sum((perceived - truth) ** 2, axis=1))))
+    return out
+
+
+def _ratio(value: float | None) -> str:
+    return "undefined (the curve never reaches it)" if value is None else f"{value:.2f}"
 
 
 def _rmse_at(config, curve: dict, margin: float) -> float:

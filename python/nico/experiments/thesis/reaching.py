@@ -9,6 +9,7 @@ from __future__ import annotations
 from nico.experiments import reach_tests as reach_experiment
 from nico.experiments import robot_reach
 from nico.experiments.thesis import Context, Outcome, thesis
+from nico.experiments.thesis.neck import paired_note
 from nico.skills.babbling import BabbleConfig
 
 
@@ -63,6 +64,8 @@ def run(ctx: Context) -> Outcome:
     blind = t[f"f~J~_step{config.step_size:g}"]
     cv = t["cross_validated_model"]
     pointing = t["pointing"]["blind"]
+    fig54, steps = t["fig5_4"], t["pointing_step"]
+    fixed, adaptive = steps["fixed"], steps["adaptive"]
     unaimed = t["pointing"]["blind_unaimed"]
     babbling = f"{len(base)} samples, {base.config['perception']} perception at {base.config['width']} px"
     notes = {
@@ -91,7 +94,33 @@ def run(ctx: Context) -> Outcome:
             "the neck babbles within ±5 % of each neck joint's range and the simulated gyro drifts little "
             f"({t['neck']['gyro_rotation_error_deg_mean']:.2f}° mean rotation error)"
         ),
-        "reaching.neck_curvature": "largest distance from the start-end chord over its length",
+        "reaching.neck_curvature": (
+            "largest distance of the true hand path from its start-end chord over the chord's length, "
+            f"{config.targets} targets; {paired_note(fig54['more_curved'])} than the head-fixed model's"
+        ),
+        "reaching.fig5_4_head_fixed_curvature": (
+            f"the head-fixed model's feedback reaches at the same targets and 1 mm steps; path over chord "
+            f"length {fig54['length_ratio_median_head_fixed']:.2f} against the neck model's "
+            f"{fig54['length_ratio_median_neck']:.2f} (the seen hand's quantisation jitters both at the end)"
+        ),
+        "reaching.fig5_4_curvature_ratio": "the two median curvatures' ratio",
+        "reaching.fig5_9_fixed_step": (
+            f"{steps['targets']} out-of-reach targets, {steps['steps']} shoulder steps of "
+            f"{steps['step_mm']:g} mm from where the elbow is dropped, aimed as the controller aims; "
+            f"median {fixed['sign_changes_median']:g} crossings of the line (late RMS offset "
+            f"{fixed['late_rms_offset_mm_median']:.1f} mm)"
+        ),
+        "reaching.fig5_9_adaptive_step": (
+            f"the controller's own shoulder phase (its last step shortened to the remaining distance), held "
+            f"where it stops: median {adaptive['sign_changes_median']:g} crossings, late RMS offset "
+            f"{adaptive['late_rms_offset_mm_median']:.1f} mm"
+        ),
+        "reaching.fig5_9_eq5_9": (
+            "Eq. 5.9's own shoulder steps (towards the far target, never shortened) do not swing across the "
+            f"line in simulation: J~'# of a full step shrinks as the arm nears the line (median "
+            f"{steps['eq5_9']['sign_changes_median']:g} crossings); the thesis saw the oscillation on the "
+            "physical Nico"
+        ),
         "reaching.neck_9_over_6_inputs": (
             f"{t['neck']['heldout_rmse_9input_mm']:.1f} against {t['neck']['heldout_rmse_6input_mm']:.1f} mm"
         ),
@@ -103,5 +132,5 @@ def run(ctx: Context) -> Outcome:
         ),
         "reaching.reachability": "targets reached within a fixed number of steps, held-out test set",
     }
-    figures = [files[k] for k in ("fig_knee", "fig_errors", "fig_neck_paths", "fig_pointing") if k in files]
-    return Outcome(m, notes, figures)
+    names = ("fig_knee", "fig_errors", "fig5_4", "fig_pointing", "fig5_9")
+    return Outcome(m, notes, [files[k] for k in names if k in files])

@@ -287,9 +287,14 @@ def recognition_rate(
 ) -> float:
     """Share of test gazes whose object the learner names. Training pairs the pose with the pointed-at
     object: the robot knows what it pointed at, not what the caregiver looked at."""
-    learner = AttentionLearner(training_inputs(train, config), [e.pointed_at for e in train], config)
+    learner = fit_learner(train, config)
     truth, inputs = test
     return float(np.mean([a == t for a, t in zip(learner.answer(inputs), truth, strict=True)]))
+
+
+def fit_learner(train: list[Episode], config: AttentionConfig) -> AttentionLearner:
+    """The learner of the training episodes: each one's input paired with the object pointed at."""
+    return AttentionLearner(training_inputs(train, config), [e.pointed_at for e in train], config)
 
 
 #: How a protocol scores a learner: (training episodes, test (objects, inputs), config) -> recognition rate.
@@ -341,12 +346,20 @@ def mixed_rate(
 ) -> float:
     """One run of the mixed protocol: ``train`` learning episodes, an equal share from each subject, tested
     on a mixed 100."""
+    return rate(*mixed_sets(config, seed, names, train, robot_points), config)
+
+
+def mixed_sets(
+    config: AttentionConfig, seed: int, names: list[str], train: int = 100, robot_points: bool = True
+) -> tuple[list[Episode], tuple[list[str], np.ndarray]]:
+    """The mixed protocol's ``train`` learning episodes (an equal share from each subject) and its mixed
+    test set of 100 (the objects looked at, the inputs)."""
     per, per_test = train // len(names), 100 // len(names)
     episodes = [
         e for i, n in enumerate(names) for e in collect(n, per, config, seed * 100 + 70 + i, robot_points)
     ]
     parts = [tests(n, per_test, config, seed * 100 + 80 + i) for i, n in enumerate(names)]
-    return rate(episodes, ([o for p in parts for o in p[0]], np.vstack([p[1] for p in parts])), config)
+    return episodes, ([o for p in parts for o in p[0]], np.vstack([p[1] for p in parts]))
 
 
 def protocols(config: AttentionConfig, seeds: list[int], subjects: list[str] | None = None) -> dict:
