@@ -53,7 +53,7 @@ EXPERIMENTS = {
     "encoders": "§3.1.3 encoder calibration against the limiters",
     "cameras": "§4.2.1 camera calibration (K1, K2) from rendered chessboards",
     "perception": "§4.2.1 stereo perception error by resolution (the noise of Figs. 4.4–4.10)",
-    "rbfn": "Figs. 4.3–4.7 RBFN spread, margin, hidden-layer size, knee, random centres",
+    "rbfn": "Figs. 4.3–4.7 RBFN spread, margin, hidden-layer size, knee, random centres; §5.1.1 wrists",
     "itga_resolution": "Figs. 4.8–4.10 ITGA variants at 320x240 and 80x60 (simulated stereo error)",
     "reaching": "§4.3, §5.1 (Fig. 5.4), §5.2 (Fig. 5.9) on rendered babbling: reaching, neck, pointing",
     "neck": "§5.1 Figs. 5.3, 5.5, 5.6: eye and hand ranges, the neck's range and the step size bend the path",

@@ -1,7 +1,8 @@
 """Figs. 4.3–4.7: the RBFN's spread, margin and training-set size on babbling-like data
 (``nico.experiments.sweeps. rbfn_sweep``): held-out RMSE against spread (true positions) and against margin
 (positions perceived at 160x120 and 320x240), hidden-layer size against margin with the knee heuristic, and
-random centres."""
+random centres; the stereo error's RMS at each resolution (which the optimal margins follow) and §5.1.1's
+sample count with the wrists frozen (``nico.experiments.wrists_frozen``)."""
 
 from __future__ import annotations
 
