@@ -78,16 +78,17 @@ def figure(head_fixed: dict, neck: dict, arm: ArmKinematics, target: np.ndarray,
     for label, task, colour in (("head fixed (6 arm DOFs)", head_fixed, "C0"), ("neck, gyro", neck, "C3")):
         world = world_positions(arm, task["paths"][i]) * 1000.0
         c = task["curvature"][i]
-        ax.plot(*world.T, "-", color=colour, lw=1.5, label=f"{label}: curvature {c:.3f}")
-        middle.plot(*_chord_offsets(world), "-", color=colour, lw=1.5, label=label)
+        ax.plot(*world.T, "-", color=colour, lw=1.5)
+        middle.plot(*_chord_offsets(world), "-", color=colour, lw=1.5, label=f"{label}: curvature {c:.3f}")
     start = world_positions(arm, head_fixed["paths"][i][:1])[0] * 1000.0
     goal = world_positions(arm, target[None])[0] * 1000.0
-    ax.plot(*np.array([start, goal]).T, "k:", lw=1, label="straight line")
+    ax.plot(*np.array([start, goal]).T, "k:", lw=1)
     ax.scatter(*start, color="k", s=12)
     ax.scatter(*goal, color="k", marker="*", s=60)
-    ax.set(xlabel="x [mm]", ylabel="y [mm]", zlabel="z [mm]", title="one target, world frame")
+    ax.set(
+        xlabel="x [mm]", ylabel="y [mm]", zlabel="z [mm]", title="one target, world frame (dotted: straight)"
+    )
     ax.set_aspect("equal")
-    ax.legend(fontsize=7, loc="upper left")
     middle.set(
         xlabel="along the start → end chord [mm]",
         ylabel="distance from the chord [mm]",

@@ -101,7 +101,7 @@ def run(ctx: Context) -> Outcome:
         "reaching.fig5_4_head_fixed_curvature": (
             f"the head-fixed model's feedback reaches at the same targets and 1 mm steps; path over chord "
             f"length {fig54['length_ratio_median_head_fixed']:.2f} against the neck model's "
-            f"{fig54['length_ratio_median_neck']:.2f} (the seen hand's quantisation jitters both at the end)"
+            f"{fig54['length_ratio_median_neck']:.2f}"
         ),
         "reaching.fig5_4_curvature_ratio": "the two median curvatures' ratio",
         "reaching.fig5_9_fixed_step": (
