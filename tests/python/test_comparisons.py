@@ -345,8 +345,10 @@ def test_a_missing_metric_names_its_row_and_optional_rows_are_left_out():
     metrics = {"optimal_spread_avg": 130.0, "random_over_ols_max": 1.5}
     metrics["margin"] = {"160": {"400": {"knee_margin_mm_mean": 3.0, "optimal_margin_mm": 3.0}}}
     metrics["wrists_frozen"] = {"samples_4dof_matching_6dof_at_400": 120.0}
+    metrics["stereo_rms_160_minus_320_mm"] = 1.9
+    metrics["margin_vs_stereo_error"] = {"optimal_margin_per_rms_mm": 0.9}
     figures = [r.figure for r in comparisons.rows("rbfn", metrics)]
-    assert figures == ["Fig. 4.3", "Fig. 4.5/4.6", "Fig. 4.7", "§5.1.1"]
+    assert figures == ["Fig. 4.3", "Fig. 4.5/4.6", "Fig. 4.7", "Fig. 4.4", "Fig. 4.4", "§5.1.1"]
     assert [
         r.quantity for r in comparisons.rows("develop.cameras", {"k1_rel_error": 0.01}, skip_absent=True)
     ] == ["K1 relative error"]

@@ -12,9 +12,9 @@ from pathlib import Path
 import numpy as np
 
 from nico.core import vision
-from nico.experiments import sweeps, wrists_frozen
+from nico.experiments import margin_noise, sweeps, wrists_frozen
 from nico.experiments.figures import pyplot, save_figure
-from nico.experiments.thesis import Context, Outcome
+from nico.experiments.thesis import Context, Outcome, thesis
 
 QUICK = sweeps.RbfnSweepConfig(
     sizes=(100, 400),
@@ -47,12 +47,19 @@ def run(ctx: Context) -> Outcome:
     s["stereo_rms_mm"] = rms = stereo_rms(config)
     gap = rms["160"] - rms["320"]
     s["stereo_rms_160_minus_320_mm"] = gap
+    noise_config = margin_noise.MarginNoiseConfig(sets=3 if ctx.quick else 20, seed=ctx.seed)
+    ctx.status(f"rbfn: the optimal margin against the stereo error, {noise_config.sets} sets per error")
+    noise = margin_noise.sweep(noise_config, ctx.executor, ctx.progress)
+    s["margin_vs_stereo_error"] = noise
+    figures.append(margin_noise.figure(noise, folder / "fig4_4_margin_vs_stereo_error.png"))
+    slope = noise["optimal_margin_per_rms_mm"]
     wrists_config = wrists_frozen.WristsConfig(sets=3 if ctx.quick else 40, seed=ctx.seed)
     ctx.status(f"rbfn: wrists frozen, {len(wrists_config.sizes_4dof)} set sizes x {wrists_config.sets} sets")
     wrists = wrists_frozen.sweep(wrists_config, ctx.executor, ctx.progress)
     sweeps.write_result(wrists, folder / "wrists_frozen.json")
     s["wrists_frozen"] = {k: v for k, v in wrists.items() if k != "tasks"}
     figures.append(wrists_frozen.figure(wrists, folder / "sec5_1_wrists_frozen_samples.png"))
+    gap_needed = thesis("fig4_4_rmse_vs_margin.optimal_margin_160_minus_320_mm_at_least") / slope
     optima = {w: [v["optimal_margin_mm"] for v in s["margin"][w].values()] for w in ("160", "320")}
     sets = f"{config.sets} random sets per point"
     notes = {
@@ -66,13 +73,24 @@ def run(ctx: Context) -> Outcome:
             f"the training positions' stereo error (3-D RMS {rms['160']:.2f} mm at 160x120, "
             f"{rms['320']:.2f} at 320x240; optima {', '.join(f'{m:g}' for m in optima['160'])} and "
             f"{', '.join(f'{m:g}' for m in optima['320'])} mm "
-            f"over the sizes), so the gap approaches their difference, {gap:.2f} mm with our cameras. The "
-            "thesis simulated stereo error alone too: its gap above 2 mm implies a larger stereo error at "
-            "160x120 than our cameras' (their baseline, field of view and distance to the arm)"
+            f"over the sizes). With the stereo error scaled ({noise_config.size} samples, "
+            f"fig4_4_margin_vs_stereo_error.png) the optimum is {slope:.2f} × its RMS, so a gap above "
+            f"{thesis('fig4_4_rmse_vs_margin.optimal_margin_160_minus_320_mm_at_least'):g} mm needs the RMS "
+            f"at 160x120 to exceed 320x240's by {gap_needed:.2f} mm; our cameras' differ by {gap:.2f}. The "
+            "thesis simulated stereo error alone too, so its cameras (baseline, field of view, distance to the "
+            "arm) must have erred more at 160x120 than ours"
         ),
         "rbfn.stereo_rms_gap": (
             "the analytic stereo error of the held-out postures, 3-D RMS over "
             f"{config.test_points} postures seen at both resolutions"
+        ),
+        "rbfn.margin_per_stereo_rms": (
+            f"{noise_config.sets} sets of {noise_config.size} samples per error: "
+            + ", ".join(
+                f"{e['width']} ×{e['factor']:g}: RMS {e['stereo_rms_mm']:.2f} mm, "
+                f"optimum {e['optimal_margin_mm']:g}"
+                for e in noise["errors"]
+            )
         ),
         "rbfn.wrists_frozen_samples": (
             f"{wrists_config.sets} sets per size, perceived at {wrists_config.width}x240, knee margin; the "

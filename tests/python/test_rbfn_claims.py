@@ -1,4 +1,5 @@
-"""§5.1.1: the samples a forward model of the arm needs with its wrists frozen against the six-joint arm."""
+"""The rbfn experiment's claims beyond its sweep: §5.1.1's samples with the wrists frozen against the six-joint
+arm's, and Fig. 4.4's optimal margin against the stereo error."""
 
 import numpy as np
 from nico.experiments import sweeps, wrists_frozen
@@ -21,3 +22,14 @@ def test_frozen_wrists_need_fewer_samples_for_the_same_error():
     assert result["rmse_4dof_mm"][-1] < result["rmse_6dof_at_400_mm"]
     assert result["samples_4dof_matching_6dof_at_400"] < 400
     assert result["sample_ratio"] > 1.0
+
+
+def test_the_optimal_margin_grows_with_the_stereo_error():
+    from nico.experiments import margin_noise
+
+    config = margin_noise.MarginNoiseConfig(errors=((320, 1.0), (160, 2.0)), sets=2, test_points=300)
+    result = margin_noise.sweep(config, sweeps.SerialExecutor())
+    small, large = result["errors"]
+    assert large["stereo_rms_mm"] > 3.0 * small["stereo_rms_mm"]
+    assert large["optimal_margin_mm"] > small["optimal_margin_mm"]
+    assert result["optimal_margin_per_rms_mm"] > 0.0
