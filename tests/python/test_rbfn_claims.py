@@ -1,5 +1,5 @@
-"""The rbfn experiment's claims beyond its sweep: §5.1.1's samples with the wrists frozen against the six-joint
-arm's, and Fig. 4.4's optimal margin against the stereo error."""
+"""The rbfn experiment's claims beyond its sweep: §5.1.1's samples with the wrists frozen against the
+six-joint arm's, and Fig. 4.4's optimal margin against the stereo error."""
 
 import numpy as np
 from nico.experiments import sweeps, wrists_frozen

@@ -77,8 +77,8 @@ def run(ctx: Context) -> Outcome:
             f"fig4_4_margin_vs_stereo_error.png) the optimum is {slope:.2f} × its RMS, so a gap above "
             f"{thesis('fig4_4_rmse_vs_margin.optimal_margin_160_minus_320_mm_at_least'):g} mm needs the RMS "
             f"at 160x120 to exceed 320x240's by {gap_needed:.2f} mm; our cameras' differ by {gap:.2f}. The "
-            "thesis simulated stereo error alone too, so its cameras (baseline, field of view, distance to the "
-            "arm) must have erred more at 160x120 than ours"
+            "thesis simulated stereo error alone too, so its cameras (baseline, field of view, distance to "
+            "the arm) must have erred more at 160x120 than ours"
         ),
         "rbfn.stereo_rms_gap": (
             "the analytic stereo error of the held-out postures, 3-D RMS over "
