@@ -1,7 +1,8 @@
 """Figs. 4.3–4.7: the RBFN's spread, margin and training-set size on babbling-like data
 (``nico.experiments.sweeps. rbfn_sweep``): held-out RMSE against spread (true positions) and against margin
 (positions perceived at 160x120 and 320x240), hidden-layer size against margin with the knee heuristic, and
-random centres."""
+random centres; the stereo error's RMS at each resolution (which the optimal margins follow) and §5.1.1's
+sample count with the wrists frozen (``nico.experiments.wrists_frozen``)."""
 
 from __future__ import annotations
 
@@ -10,9 +11,10 @@ from pathlib import Path
 
 import numpy as np
 
-from nico.experiments import sweeps
+from nico.core import vision
+from nico.experiments import margin_noise, sweeps, wrists_frozen
 from nico.experiments.figures import pyplot, save_figure
-from nico.experiments.thesis import Context, Outcome
+from nico.experiments.thesis import Context, Outcome, thesis
 
 QUICK = sweeps.RbfnSweepConfig(
     sizes=(100, 400),
@@ -42,6 +44,23 @@ def run(ctx: Context) -> Outcome:
         _random_figure(config, s, folder / "fig4_7_random_centres.png"),
     ]
     knee = s["margin"]["160"]["400"]  # the knee the comparisons' rbfn.knee row reads
+    s["stereo_rms_mm"] = rms = stereo_rms(config)
+    gap = rms["160"] - rms["320"]
+    s["stereo_rms_160_minus_320_mm"] = gap
+    noise_config = margin_noise.MarginNoiseConfig(sets=3 if ctx.quick else 20, seed=ctx.seed)
+    ctx.status(f"rbfn: the optimal margin against the stereo error, {noise_config.sets} sets per error")
+    noise = margin_noise.sweep(noise_config, ctx.executor, ctx.progress)
+    s["margin_vs_stereo_error"] = noise
+    figures.append(margin_noise.figure(noise, folder / "fig4_4_margin_vs_stereo_error.png"))
+    slope = noise["optimal_margin_per_rms_mm"]
+    wrists_config = wrists_frozen.WristsConfig(sets=3 if ctx.quick else 40, seed=ctx.seed)
+    ctx.status(f"rbfn: wrists frozen, {len(wrists_config.sizes_4dof)} set sizes x {wrists_config.sets} sets")
+    wrists = wrists_frozen.sweep(wrists_config, ctx.executor, ctx.progress)
+    sweeps.write_result(wrists, folder / "wrists_frozen.json")
+    s["wrists_frozen"] = {k: v for k, v in wrists.items() if k != "tasks"}
+    figures.append(wrists_frozen.figure(wrists, folder / "sec5_1_wrists_frozen_samples.png"))
+    gap_needed = thesis("fig4_4_rmse_vs_margin.optimal_margin_160_minus_320_mm_at_least") / slope
+    optima = {w: [v["optimal_margin_mm"] for v in s["margin"][w].values()] for w in ("160", "320")}
     sets = f"{config.sets} random sets per point"
     notes = {
         "rbfn.optimal_spread": (
@@ -50,8 +69,33 @@ def run(ctx: Context) -> Outcome:
             + "; the grid is coarse and small sets prefer wider Gaussians"
         ),
         "rbfn.optimal_margin_by_resolution": (
-            "mean over the set sizes; analytic stereo error only (no blob-centroid error), which is smaller "
-            "than a real camera's, so the optimal margins are small at both resolutions"
+            "mean over the set sizes; the optimal margin (a training RMSE) rises with the set size towards "
+            f"the training positions' stereo error (3-D RMS {rms['160']:.2f} mm at 160x120, "
+            f"{rms['320']:.2f} at 320x240; optima {', '.join(f'{m:g}' for m in optima['160'])} and "
+            f"{', '.join(f'{m:g}' for m in optima['320'])} mm "
+            f"over the sizes). With the stereo error scaled ({noise_config.size} samples, "
+            f"fig4_4_margin_vs_stereo_error.png) the optimum is {slope:.2f} × its RMS, so a gap above "
+            f"{thesis('fig4_4_rmse_vs_margin.optimal_margin_160_minus_320_mm_at_least'):g} mm needs the RMS "
+            f"at 160x120 to exceed 320x240's by {gap_needed:.2f} mm; our cameras' differ by {gap:.2f}. The "
+            "thesis simulated stereo error alone too, so its cameras (baseline, field of view, distance to "
+            "the arm) must have erred more at 160x120 than ours"
+        ),
+        "rbfn.stereo_rms_gap": (
+            "the analytic stereo error of the held-out postures, 3-D RMS over "
+            f"{config.test_points} postures seen at both resolutions"
+        ),
+        "rbfn.margin_per_stereo_rms": (
+            f"{noise_config.sets} sets of {noise_config.size} samples per error: "
+            + ", ".join(
+                f"{e['width']} ×{e['factor']:g}: RMS {e['stereo_rms_mm']:.2f} mm, "
+                f"optimum {e['optimal_margin_mm']:g}"
+                for e in noise["errors"]
+            )
+        ),
+        "rbfn.wrists_frozen_samples": (
+            f"{wrists_config.sets} sets per size, perceived at {wrists_config.width}x240, knee margin; the "
+            f"six-joint arm's held-out RMSE at 400 is {wrists['rmse_6dof_at_400_mm']:.2f} mm; 400 over "
+            f"ours is {_ratio(wrists['sample_ratio'])} (the thesis: triples)"
         ),
         "rbfn.400_over_800": (
             "the model, not the perception, limits 400 samples: trained on the true positions it is still "
@@ -65,6 +109,22 @@ def run(ctx: Context) -> Outcome:
         "rbfn.random_centres": f"same count of centres drawn from the training inputs, {sets}",
     }
     return Outcome({"config": result["config"], **{k: v for k, v in s.items()}}, notes, figures)
+
+
+def stereo_rms(config: sweeps.RbfnSweepConfig) -> dict[str, float]:
+    """The analytic stereo error of postures seen at every width, 3-D RMS [mm] per width."""
+    _, truth = sweeps.seen_postures(
+        config.test_points, config.widths, np.random.default_rng([config.seed, 3])
+    )
+    out = {}
+    for w in config.widths:
+        perceived = vision.perception_errors(vision.peripheral_rig_from_model(w), truth)["perceived_mm"]
+        out[str(w)] = float(np.sqrt(np.mean(np.sum((perceived - truth) ** 2, axis=1))))
+    return out
+
+
+def _ratio(value: float | None) -> str:
+    return "undefined (the curve never reaches it)" if value is None else f"{value:.2f}"
 
 
 def _rmse_at(config, curve: dict, margin: float) -> float:
