@@ -49,6 +49,7 @@ ALLOWED = {
         "skills/forward_models/lwr.py",
         0.4,
     ): "a receptive-field width tried (share of an input's span)",
+    ("tools/live_view.py", 0.95): "the height [m] the viewer's camera looks at",
 }
 
 

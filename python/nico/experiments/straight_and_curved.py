@@ -12,7 +12,7 @@ import numpy as np
 from nico.body.kinematics import ArmKinematics
 from nico.core import learning, vision
 from nico.experiments.figures import pyplot, save_figure
-from nico.experiments.thesis.neck import more_curved, path_length_ratio
+from nico.experiments.path_shape import more_curved, path_length_ratio
 from nico.skills.reaching import itga_protocols as reaching
 from nico.skills.robot_reacher import world_positions
 

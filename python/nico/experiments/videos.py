@@ -96,8 +96,9 @@ def reaching(videos: Videos, babbling: BabbleConfig, net: Rbfn, config: RobotRea
         return
     robot = ready_robot(babbling)
     target = robot_reach.targets(1, seed)
+    shown = dataclasses.replace(config, remove_seen_target=False)  # the clip shows the target all along
     for name, feedback in (("blind_reach", False), ("feedback_reach", True)):
-        reacher = RobotReacher(robot, net, dataclasses.replace(config, feedback=feedback))
+        reacher = RobotReacher(robot, net, dataclasses.replace(shown, feedback=feedback))
         with videos.clip(name, robot):
             robot_reach.reaches(reacher, target)
 
@@ -106,7 +107,7 @@ def pointing(videos: Videos, babbling: BabbleConfig, net: Rbfn, config: RobotRea
     """Pointing at one out-of-reach target it sees, on a robot of its own."""
     if not videos.enabled:
         return
-    reacher = RobotReacher(ready_robot(babbling), net, config)
+    reacher = RobotReacher(ready_robot(babbling), net, dataclasses.replace(config, remove_seen_target=False))
     with videos.clip("pointing", reacher.robot):
         point_on_robot(reacher, 1, np.random.default_rng(seed))
 

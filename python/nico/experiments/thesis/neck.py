@@ -8,7 +8,6 @@ perception (no rendering); reaches start at the mid-range posture and are scored
 from __future__ import annotations
 
 import dataclasses
-import math
 
 import numpy as np
 
@@ -16,6 +15,7 @@ from nico.body.kinematics import ARM_JOINTS, HAND_SITE, NECK_JOINTS, ArmKinemati
 from nico.core import vision
 from nico.core.paths import scene_path
 from nico.experiments.figures import pyplot, save_figure
+from nico.experiments.path_shape import more_curved, paired_note, path_length_ratio
 from nico.experiments.thesis import Context, Outcome, thesis
 from nico.skills.babbling import BabbleConfig, BabbleDataset
 from nico.skills.reaching import itga_protocols as reaching
@@ -99,12 +99,6 @@ def reach_task(dataset: BabbleDataset, targets: np.ndarray, step_mm: float) -> d
     }
 
 
-def path_length_ratio(path_mm: np.ndarray) -> float:
-    """The path's length over its start-to-end chord (1: straight; detours and oscillation add to it)."""
-    chord = np.linalg.norm(path_mm[-1] - path_mm[0])
-    return float(np.sum(np.linalg.norm(np.diff(path_mm, axis=0), axis=1)) / chord) if chord > 1e-9 else 1.0
-
-
 def _summary(task: dict) -> dict:
     curvature, errors = np.asarray(task["curvature"]), np.asarray(task["errors_mm"])
     return {
@@ -178,25 +172,6 @@ def _representative(a: dict, b: dict) -> int:
     both = both if both.size else np.arange(len(a["converged"]))
     difference = np.asarray(b["curvature"])[both] - np.asarray(a["curvature"])[both]
     return int(both[np.argsort(difference)[len(difference) // 2]])
-
-
-def sign_test_p(more: int, n: int) -> float:
-    """One-sided sign test: the chance of ``more`` or more of ``n`` paired differences being positive when
-    either sign is as likely."""
-    return float(sum(math.comb(n, k) for k in range(more, n + 1)) / 2.0**n)
-
-
-def more_curved(a: dict, b: dict) -> dict:
-    """How many targets b's path is more curved on than a's, and the sign test's p of that."""
-    more = int(np.sum(np.asarray(b["curvature"]) > np.asarray(a["curvature"])))
-    n = len(a["curvature"])
-    return {"fraction": more / n, "sign_test_p": sign_test_p(more, n)}
-
-
-def paired_note(paired: dict) -> str:
-    return (
-        f"more curved on {paired['fraction']:.0%} of the targets (sign test p = {paired['sign_test_p']:.2g})"
-    )
 
 
 def run(ctx: Context) -> Outcome:
