@@ -60,6 +60,7 @@ def experiment(run: ExperimentRun, out: str | None, as_json: bool) -> None:
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 
+    from nico.core.paths import source_commit
     from nico.experiments import comparisons, reproduction, sweeps
     from nico.experiments.thesis import Context, run_experiments
 
@@ -106,6 +107,7 @@ def experiment(run: ExperimentRun, out: str | None, as_json: bool) -> None:
         else "Full run.",
         "out": str(folder),
         "seed": run.seed,
+        "commit": source_commit(),
     }
     record_folder.write_metrics({name: e["metrics"] for name, e in results.items()})
     target = Path(run.reproduction_file) if run.reproduction_file else folder / "REPRODUCTION.md"

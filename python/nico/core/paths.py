@@ -37,3 +37,21 @@ def scene_path(name: str = "reach") -> Path:
         scenes = sorted(p.stem.removeprefix("scene_") for p in path.parent.glob("scene_*.xml"))
         raise FileNotFoundError(f"no scene '{name}' in {path.parent}; there are: {', '.join(scenes)}")
     return path
+
+
+def source_commit() -> str | None:
+    """The git commit of a source checkout (with "+changes" when its code, models or build files differ from
+    it), or None for an installed wheel or without git."""
+    import subprocess
+
+    def git(*args: str) -> str:
+        return subprocess.run(
+            ["git", "-C", str(_SOURCE_ROOT), *args], capture_output=True, text=True, timeout=10, check=True
+        ).stdout.strip()
+
+    try:
+        commit = git("rev-parse", "HEAD")
+        changed = git("status", "--porcelain", "--", "python", "cpp", "models", "lcmtypes", "CMakeLists.txt")
+    except (OSError, subprocess.SubprocessError):
+        return None
+    return commit + ("+changes" if changed else "")
