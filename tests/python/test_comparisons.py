@@ -50,6 +50,7 @@ ALLOWED = {
         0.4,
     ): "a receptive-field width tried (share of an input's span)",
     ("tools/live_view.py", 0.95): "the height [m] the viewer's camera looks at",
+    ("robot/video.py", 0.4): "the font scale of a clip's label",
 }
 
 
