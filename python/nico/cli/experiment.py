@@ -74,6 +74,7 @@ def experiment(run: ExperimentRun, out: str | None, as_json: bool) -> None:
     folder = record_folder.path
     start = time.perf_counter()
     load = os.getloadavg()[0]
+    commit = source_commit()  # the code the numbers come from, before the run writes anything
     try:
         executor = sweeps.make_executor(run.workers, run.dask_scheduler)
     except sweeps.SweepError as error:
@@ -107,7 +108,7 @@ def experiment(run: ExperimentRun, out: str | None, as_json: bool) -> None:
         else "Full run.",
         "out": str(folder),
         "seed": run.seed,
-        "commit": source_commit(),
+        "commit": commit,
     }
     record_folder.write_metrics({name: e["metrics"] for name, e in results.items()})
     target = Path(run.reproduction_file) if run.reproduction_file else folder / "REPRODUCTION.md"

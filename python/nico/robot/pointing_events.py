@@ -24,10 +24,11 @@ class PointingEvents:
 
     def __init__(self, url: str = "memq://"):
         self.bus = lcm.LCM(url)
-        self.received: list[nico_lcm.pointing_event_t] = []
-        self.bus.subscribe(
-            CHANNEL, lambda _, data: self.received.append(nico_lcm.pointing_event_t.decode(data))
-        )
+        received: list[nico_lcm.pointing_event_t] = []
+        self.received = received
+        # The handler must not hold self: a cycle through an LCM subscription makes Python's garbage
+        # collector free the LCM object in an order its binding does not survive (a segfault).
+        self.bus.subscribe(CHANNEL, lambda _, data: received.append(nico_lcm.pointing_event_t.decode(data)))
 
     def publish(
         self, event: int, episode: int, object_name: str, target_mm: np.ndarray, time_s: float

@@ -90,9 +90,9 @@ def run(ctx: Context) -> Outcome:
             f"{robot['mean_ticks']:.1f} ticks"
         ),
         "reaching.neck_blind": (
-            f"ours is smaller than the thesis's {thesis('sec5_1_neck.blind_mean_error_mm_approx')} mm since "
-            "the neck babbles within ±5 % of each neck joint's range and the simulated gyro drifts little "
-            f"({t['neck']['gyro_rotation_error_deg_mean']:.2f}° mean rotation error)"
+            "the neck babbles within ±5 % of each neck joint's range; the samples are rotated by the "
+            "realistic gyro's integral since the start, whose error grows over the babbling (bias and scale "
+            f"error: {t['neck']['gyro_rotation_error_deg_mean']:.2f}° mean against the true rotation)"
         ),
         "reaching.neck_curvature": (
             "largest distance of the true hand path from its start-end chord over the chord's length, "
