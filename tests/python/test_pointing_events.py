@@ -1,5 +1,6 @@
-"""Pointing events on an in-process LCM bus survive Python's garbage collector: a joint-attention session makes
-one bus per run, many per experiment (a handler holding its owner once made the collector crash the binding)."""
+"""Pointing events on an in-process LCM bus survive Python's garbage collector: a joint-attention session
+makes one bus per run, many per experiment (a handler holding its owner made the collector crash the
+binding)."""
 
 import subprocess
 import sys

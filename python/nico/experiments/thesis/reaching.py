@@ -9,7 +9,7 @@ from __future__ import annotations
 from nico.experiments import reach_tests as reach_experiment
 from nico.experiments import robot_reach
 from nico.experiments.path_shape import paired_note
-from nico.experiments.thesis import Context, Outcome, thesis
+from nico.experiments.thesis import Context, Outcome
 from nico.skills.babbling import BabbleConfig
 
 
