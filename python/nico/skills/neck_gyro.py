@@ -1,6 +1,6 @@
-"""The head gyro as the reaching controllers take it (thesis §5.1): every tick's sample with the neck's
-measured posture, kept for the length of one reach so that each controller of it (the coarse and the fine
-phase) integrates the same head rotation, and the neck turns that the samples record."""
+"""The head gyro as the reaching controller takes it (thesis §5.1): every tick's sample with the neck's
+measured posture, kept from the start of one reach, so that its controller, made once the target has been
+seen, integrates the head's turn before it; and the neck turns that the samples record."""
 
 from __future__ import annotations
 

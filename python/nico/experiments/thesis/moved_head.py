@@ -13,11 +13,10 @@ import dataclasses
 
 import numpy as np
 
-from nico._core import sim
-from nico.body.kinematics import ArmKinematics, eye_from_world, to_eye_mm
+from nico.body.frames import BodyFrames
+from nico.body.kinematics import ArmKinematics, to_eye_mm
 from nico.core import control, vision
 from nico.core.learning import Rbfn
-from nico.core.paths import scene_path
 from nico.experiments.figures import pyplot, save_figure
 from nico.experiments.sweeps import run_tasks
 from nico.experiments.thesis import Context, Outcome
@@ -50,19 +49,16 @@ class TurnedHead:
     """The model's head at the babble posture turned by a neck turn (evaluation geometry)."""
 
     def __init__(self):
-        self.world = sim.World(str(scene_path("reach")))
-        self.world.reset_to_keyframe("babble")
-        self.reference = self.world.joint_positions.copy()
-        self.world.forward_kinematics()
-        self.model_from_world = eye_from_world(self.world)
+        self.frames = BodyFrames("reach")
+        self.frames.world.reset_to_keyframe("babble")
+        q = self.frames.world.joint_positions
+        self.reference = {n: q[self.frames.world.joint_index(n)] for n in (PAN, TILT)}
+        self.model_from_world = self.eye_from_world({})
 
     def eye_from_world(self, turn_deg: dict[str, float]) -> np.ndarray:
-        q = self.reference.copy()
-        for name, deg in turn_deg.items():
-            q[self.world.joint_index(name)] += np.radians(deg)
-        self.world.joint_positions = q
-        self.world.forward_kinematics()
-        return eye_from_world(self.world)
+        names = list(self.reference)
+        angles = [self.reference[n] + np.radians(turn_deg.get(n, 0.0)) for n in names]
+        return self.frames.eye_from_world_at(names, angles)
 
     def eye_translation_mm(self, turn_deg: dict[str, float]) -> float:
         """How far the turn moves the eye frame's origin [mm]: what rotating by the gyro cannot undo."""
