@@ -9,6 +9,17 @@ namespace nico::control {
 
 using detail::predict;
 
+namespace {
+
+/// Throws std::invalid_argument unless one phase's step settings hold for d joints.
+void check_phase(const ItgaOptions& o, Eigen::Index d, const std::string& phase) {
+  detail::check_settings(o.step_size, o.max_steps, o.limits, d);
+  if (!(o.damping >= 0.0) || !(o.tolerance >= 0.0) || !(o.max_joint_step >= 0.0))
+    throw std::invalid_argument("reach controller: " + phase + "damping, tolerance and max_joint_step must be >= 0");
+}
+
+}  // namespace
+
 const char* to_string(ReachState state) {
   switch (state) {
     case ReachState::kIdle:
@@ -41,9 +52,7 @@ ReachController::ReachController(ForwardFn forward, JacobianFn jacobian, Eigen::
   if (!forward_ || !jacobian_) throw std::invalid_argument("reach controller: forward and jacobian must be callable");
   if (d_ < 1) throw std::invalid_argument("reach controller: num_joints must be >= 1");
   const ItgaOptions& o = options_.itga;
-  detail::check_settings(o.step_size, o.max_steps, o.limits, d_);
-  if (!(o.damping >= 0.0) || !(o.tolerance >= 0.0) || !(o.max_joint_step >= 0.0))
-    throw std::invalid_argument("reach controller: damping, tolerance and max_joint_step must be >= 0");
+  check_phase(o, d_, "");
   if (options_.pointing) {
     if (o.null_space) throw std::invalid_argument("reach controller: the null-space term is not used with pointing");
     kept_ = kept_columns(*options_.pointing, d_);
@@ -53,10 +62,7 @@ ReachController::ReachController(ForwardFn forward, JacobianFn jacobian, Eigen::
     if (options_.pointing) throw std::invalid_argument("reach controller: pointing has no fine phase");
     ItgaOptions& f = options_.fine->itga;
     if (f.limits.lower.size() == 0 && f.limits.upper.size() == 0) f.limits = o.limits;
-    detail::check_settings(f.step_size, f.max_steps, f.limits, d_);
-    if (!(f.damping >= 0.0) || !(f.tolerance >= 0.0) || !(f.max_joint_step >= 0.0))
-      throw std::invalid_argument(
-          "reach controller: the fine phase's damping, tolerance and max_joint_step must be >= 0");
+    check_phase(f, d_, "the fine phase's ");
     if (!(options_.fine->switch_mm > 0.0)) throw std::invalid_argument("reach controller: switch_mm must be > 0");
     coarse_.tolerance = options_.fine->switch_mm;
   }
@@ -87,11 +93,15 @@ void ReachController::set_target(const Eigen::Vector3d& target_mm,
   fine_phase_ = false;
   target_when_set_ = head_.to_model_frame(target_mm);
   moving_ = true;
+  pointing_state_ = {};
+  start_steps();
+}
+
+void ReachController::start_steps() {
   steps_ = 0;
   // α = 0: no step yet, so the first tick checks only the tolerance, as itga() does before its first step
   alpha_to_confirm_.reset();
   if (decides_on_observation()) alpha_to_confirm_ = 0.0;
-  pointing_state_ = {};
   state_ = ReachState::kReaching;
 }
 
@@ -121,10 +131,7 @@ ReachTick ReachController::start_fine_phase() {
     target_ = fine_target_;
     target_when_set_ = head_.to_model_frame(*target_);
   }
-  steps_ = 0;
-  alpha_to_confirm_.reset();
-  if (decides_on_observation()) alpha_to_confirm_ = 0.0;  // as set_target: the first tick checks the tolerance
-  state_ = ReachState::kReaching;
+  start_steps();
   return hold("");
 }
 

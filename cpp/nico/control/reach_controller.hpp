@@ -118,6 +118,8 @@ class ReachController {
   const ItgaOptions& phase_options() const { return fine_phase_ ? options_.fine->itga : coarse_; }
   /// From the coarse to the fine phase: its target, its own step count; holding this tick.
   ReachTick start_fine_phase();
+  /// The current phase's steps begin: none taken yet, reaching.
+  void start_steps();
   /// The last report with nothing new commanded, in the current state.
   ReachTick hold(std::string error);
   /// Ends the movement in a holding state.
