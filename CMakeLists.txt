@@ -27,6 +27,7 @@ find_package(Eigen3 REQUIRED NO_MODULE)  # no version: Eigen 5 configs refuse a 
 find_package(mujoco 2.2 REQUIRED)         # libmujoco-dev; its config needs libqhull-dev
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc calib3d)
 find_package(Threads REQUIRED)
+find_package(tomlplusplus 3 CONFIG REQUIRED)  # libtomlplusplus-dev: robot.toml, the robot described by data
 find_package(CLI11 CONFIG REQUIRED)  # libcli11-dev, header-only: the binaries' command lines
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)        # Debian's LCM ships pkg-config only

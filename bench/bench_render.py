@@ -21,6 +21,7 @@ import time
 
 from nico import scene_path
 from nico._core import build_info, sim
+from nico.body.kinematics import PERIPHERAL_CAMERAS
 
 LEFT, RIGHT = "left_eye_peripheral", "right_eye_peripheral"
 
@@ -68,7 +69,10 @@ def main() -> None:
         }
         pair_ms[key] = {
             mode: time_ms(
-                lambda d=d, w=width, h=height: renderer.render_stereo(w, h, distorted=d), args.frames
+                lambda d=d, w=width, h=height: renderer.render_stereo(
+                    w, h, distorted=d, left=PERIPHERAL_CAMERAS[0], right=PERIPHERAL_CAMERAS[1]
+                ),
+                args.frames,
             )
             for mode, d in modes
         }

@@ -3,6 +3,7 @@
 add_subdirectory(nico/learning)
 add_subdirectory(nico/control)
 add_subdirectory(nico/vision)
+add_subdirectory(nico/body)
 add_subdirectory(nico/drivers)
 add_subdirectory(nico/sim)
 add_subdirectory(nico/runtime)

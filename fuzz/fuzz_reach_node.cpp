@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app_paths.hpp"
 #include "fuzz_util.hpp"
 #include "nico/control/reach_controller.hpp"
 #include "nico/runtime/channels.hpp"
@@ -35,6 +36,15 @@ control::ReachControllerOptions controller_options(bool pointing) {
   return o;
 }
 
+/// The node as nico-reach runs it for Nico: its arm and neck joints, from its description.
+apps::ReachNodeOptions node_options() {
+  static const body::RobotDescription robot = body::RobotDescription::load(apps::default_robot_path());
+  apps::ReachNodeOptions o;
+  o.joints = robot.arm_joints;
+  o.neck_joints = robot.neck_joints;
+  return o;
+}
+
 int64_t handled(const apps::ReachNodeCounters& c) {
   return c.joint_states + c.targets + c.hands + c.stereo_pairs + c.imus + c.ignored_imus + c.stale + c.out_of_order +
          c.from_future + c.invalid;
@@ -42,7 +52,7 @@ int64_t handled(const apps::ReachNodeCounters& c) {
 
 void check_command(const std::vector<uint8_t>& bytes) {
   const auto cmd = runtime::decode_message<nico_lcm::joint_command_t>(bytes.data(), bytes.size());
-  if (cmd.name != apps::default_reach_joints() || cmd.position.size() != cmd.name.size())
+  if (cmd.name != node_options().joints || cmd.position.size() != cmd.name.size())
     fuzz::fail("joint command for the wrong joints");
   for (const double p : cmd.position)
     if (!(std::abs(p) <= kLimitDeg * M_PI / 180.0 + 1e-9))
@@ -60,7 +70,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   auto records = fuzz::split_records(data, size);
   control::ReachController controller(model, controller_options(size % 2 == 1));  // odd sizes: with pointing
   runtime::LcmBus bus("memq://");
-  apps::ReachNode node(controller, bus);
+  apps::ReachNode node(controller, bus, node_options());
   node.set_stereo_rig(rig);
   bus.subscribe(runtime::kJointCommandChannel,
                 [](const std::string&, const std::vector<uint8_t>& b) { check_command(b); });

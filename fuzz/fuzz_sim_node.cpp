@@ -27,7 +27,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   static const std::vector<std::string> channels = {runtime::kMotorCommandChannel, runtime::kJointCommandChannel,
                                                     runtime::kSceneCommandChannel, runtime::kJointCalibrationChannel};
   auto records = fuzz::split_records(data, size);
-  sim::Simulator sim(apps::scene_path("reach"));  // a fresh robot per input: crashes reproduce from the input alone
+  static const std::string scene = apps::scene_path("reach", body::RobotDescription::load(apps::default_robot_path()));
+  sim::Simulator sim(scene);  // a fresh robot per input: crashes reproduce from the input alone
   runtime::LcmBus bus("memq://");
   apps::SimNode node(sim, bus);
   fuzz::replay(node, bus, records, channels, handled);

@@ -10,7 +10,7 @@ DEBIAN_PACKAGES=(
   python3-venv python3-dev
   libeigen3-dev libmujoco-dev libqhull-dev libosmesa6-dev
   liblcm-dev liblcm-bin libglib2.0-dev libopencv-dev
-  libgtest-dev libbenchmark-dev libcli11-dev
+  libgtest-dev libbenchmark-dev libcli11-dev libtomlplusplus-dev
   clang libclang-rt-14-dev chromium  # libFuzzer harnesses; headless report rendering
 )
 VENV=${NICO_VENV:-.venv}

@@ -11,6 +11,7 @@ target_link_libraries(nico-lcm-echo PRIVATE nico::runtime nico_command_line)
 # Where the binaries find models/ (no MuJoCo: shared by the sim and the reach nodes).
 add_library(nico_app_paths STATIC app_paths.cpp)
 target_include_directories(nico_app_paths PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(nico_app_paths PUBLIC nico::body)
 target_compile_definitions(nico_app_paths PRIVATE NICO_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 
 # The simulated robot as an LCM node (nico-sim's core; also linked by the tests).

@@ -43,6 +43,14 @@ CLI::Validator non_negative() {
   return number_check([](double x) { return x >= 0; }, "NONNEGATIVE", ">= 0");
 }
 
+CLI::Option* add_robot(CLI::App& app, std::string& path) {
+  return app
+      .add_option("--robot", path,
+                  "the robot's description: the robot.toml beside its MJCF, naming its joints, cameras and scenes")
+      ->type_name("PATH")
+      ->capture_default_str();
+}
+
 CLI::Option* add_lcm_url(CLI::App& app, std::string& url) {
   return app.add_option("--lcm-url", url, "LCM URL (default: $LCM_DEFAULT_URL, else LCM's default)")->type_name("URL");
 }

@@ -19,6 +19,8 @@ std::optional<int> parse_command_line(CLI::App& app, int argc, char** argv);
 CLI::Validator positive();
 CLI::Validator non_negative();
 
+/// --robot PATH: the robot's description (robot.toml); `path` holds the default, Nico's.
+CLI::Option* add_robot(CLI::App& app, std::string& path);
 /// --lcm-url URL (default: $LCM_DEFAULT_URL, else LCM's default).
 CLI::Option* add_lcm_url(CLI::App& app, std::string& url);
 /// --duration S: stop after S seconds of wall time (default 0: until SIGINT/SIGTERM).

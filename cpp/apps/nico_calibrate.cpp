@@ -32,7 +32,7 @@ std::string json_string(const std::string& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string url, scene = "reach", joints_path;
+  std::string url, scene = "reach", joints_path, robot_path = nico::apps::default_robot_path();
   bool in_process = false, as_json = false, no_publish = false;
   nico::sim::SimOptions sim_options;
   nico::drivers::CalibrationOptions options;
@@ -41,12 +41,13 @@ int main(int argc, char** argv) {
   nico::apps::style_command_line(app);
   app.add_option("--lcm-url", url, "calibrate the robot on this LCM URL (default: $LCM_DEFAULT_URL)")->type_name("URL");
   app.add_flag("--in-process", in_process, "calibrate an in-process simulator instead (lock-step)");
-  app.add_option("--scene", scene, "in-process scene: name (reach, joint_attention) or MJCF path")
+  nico::apps::add_robot(app, robot_path);
+  app.add_option("--scene", scene, "in-process scene: the robot's role for it (reach, joint_attention) or MJCF path")
       ->type_name("NAME|PATH");
   app.add_option("--seed", sim_options.seed, "in-process power-on seed")
       ->type_name("N")
       ->check(nico::apps::non_negative());
-  app.add_option("--joints", joints_path, "joint table (default models/nico/joints.csv)")->type_name("PATH");
+  app.add_option("--joints", joints_path, "joint table (default: the robot's joint_table)")->type_name("PATH");
   app.add_option("--speed", options.speed, "seek speed [joint range per second]")->type_name("F");
   app.add_option("--connect-timeout", lcm_options.connect_timeout, "over LCM: wait this long for the robot [s]")
       ->type_name("S");
@@ -57,20 +58,21 @@ int main(int argc, char** argv) {
   if (const auto exit_code = nico::apps::parse_command_line(app, argc, argv)) return *exit_code;
   const bool publish = !no_publish;
   try {
-    const auto table =
-        nico::drivers::JointTable::load_csv(joints_path.empty() ? nico::apps::joint_table_path() : joints_path);
+    const auto robot = nico::body::RobotDescription::load(robot_path);
+    const auto table = nico::drivers::JointTable::load_csv(joints_path.empty() ? robot.joint_table : joints_path);
     std::unique_ptr<nico::sim::Simulator> sim;
     std::unique_ptr<nico::runtime::LcmMotorDriver> lcm_driver;
     nico::drivers::MotorDriver* driver = nullptr;
     if (in_process) {
-      sim = std::make_unique<nico::sim::Simulator>(nico::apps::scene_path(scene), sim_options);
+      sim = std::make_unique<nico::sim::Simulator>(nico::apps::scene_path(scene, robot), sim_options);
       driver = &sim->motors();
     } else {
       lcm_driver = std::make_unique<nico::runtime::LcmMotorDriver>(url, lcm_options);
       driver = lcm_driver.get();
     }
     const auto start = std::chrono::steady_clock::now();
-    const auto result = nico::drivers::calibrate(*driver, table, options);
+    const auto result = nico::drivers::calibrate(
+        *driver, table, nico::drivers::CalibrationPlan::from_description(robot, table), options);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (lcm_driver && publish) lcm_driver->publish_calibration(result.joints);
 

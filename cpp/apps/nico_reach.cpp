@@ -98,12 +98,10 @@ void print_json(const nico::runtime::LoopStatistics& s, const nico::apps::ReachN
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string url, model_path, joint_table_path, stereo_rig_path;
-  std::vector<std::string> joints = nico::apps::default_reach_joints();
-  std::vector<std::string> neck_joints = nico::apps::default_neck_joints();
+  std::string url, model_path, joint_table_path, stereo_rig_path, robot_path = nico::apps::default_robot_path();
+  std::vector<std::string> joints, neck_joints;
   std::vector<double> neck_reference;
   nico::control::HeadCompensationOptions head;
-  head.eye_in_imu = nico::apps::default_eye_in_imu();
   double duration = 0.0, rate = 10.0, max_age = 0.5, watchdog = 0.3, retarget_mm = 1.0;
   double kappa_threshold = nico::control::TruncationOptions{}.kappa_threshold;
   double fine_switch_mm = 0.0;
@@ -128,9 +126,10 @@ int main(int argc, char** argv) {
   app.add_option("--model", model_path,
                  "forward model saved by Rbfn.save (theta [deg] of --joints -> hand [mm]); required")
       ->type_name("PATH");
-  add_joint_list(app, "--joints", joints, "the model's input joints, in order");
+  nico::apps::add_robot(app, robot_path);
+  add_joint_list(app, "--joints", joints, "the model's input joints, in order (default: the robot's arm.joints)");
   app.add_option("--joint-table", joint_table_path,
-                 "joint ranges used as the command limits (default models/nico/joints.csv)")
+                 "joint ranges used as the command limits (default: the robot's joint_table)")
       ->type_name("PATH");
   app.add_option("--step-size", itga.step_size, "Cartesian step bound per tick [mm]")->type_name("MM");
   app.add_option("--max-steps", itga.max_steps, "steps before a reach ends NOT_CONVERGED")->type_name("N");
@@ -177,7 +176,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"off", "every-tick", "target-when-set"}))
       ->default_str("every-tick");
   add_joint_list(app, "--neck-joints", neck_joints,
-                 "the neck joints whose motion (in NICO_JOINT_STATE) gates the gyro's integration");
+                 "the neck joints whose motion (in NICO_JOINT_STATE) gates the gyro's integration (default: the "
+                 "robot's head.neck_joints)");
   app.add_option("--neck-reference", neck_reference,
                  "the neck posture the model was learned in, one angle per --neck-joints [deg]")
       ->type_name("DEG,...")
@@ -213,6 +213,17 @@ int main(int argc, char** argv) {
     std::cerr << "nico-reach: --model PATH is required (a forward model saved by Rbfn.save)\n";
     return 2;
   }
+  nico::body::RobotDescription robot;
+  try {
+    robot = nico::body::RobotDescription::load(robot_path);
+  } catch (const nico::body::DescriptionError& e) {
+    std::cerr << "nico-reach: " << e.what() << "\n";
+    return 2;
+  }
+  if (joints.empty()) joints = robot.arm_joints;
+  if (neck_joints.empty()) neck_joints = robot.neck_joints;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) head.eye_in_imu(i, j) = robot.eye_in_gyro[i][j];
   if (!neck_reference.empty() && neck_reference.size() != neck_joints.size()) {
     std::cerr << "nico-reach: --neck-reference has " << neck_reference.size() << " angles for " << neck_joints.size()
               << " neck joints\n";
@@ -226,8 +237,8 @@ int main(int argc, char** argv) {
       throw std::invalid_argument("model '" + model_path + "' maps " + std::to_string(model.input_dim()) + " -> " +
                                   std::to_string(model.output_dim()) + ", but " + std::to_string(joints.size()) +
                                   " joint angles -> 3 coordinates are needed");
-    const auto table = nico::drivers::JointTable::load_csv(joint_table_path.empty() ? nico::apps::joint_table_path()
-                                                                                    : joint_table_path);
+    const auto table =
+        nico::drivers::JointTable::load_csv(joint_table_path.empty() ? robot.joint_table : joint_table_path);
     nico::control::ReachControllerOptions options;
     options.itga = itga;
     if (pointing) {

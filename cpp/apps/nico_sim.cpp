@@ -52,7 +52,7 @@ void print_json(const nico::runtime::LoopStatistics& s, const nico::apps::SimNod
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string url, scene = "reach", joints_path;
+  std::string url, scene = "reach", joints_path, robot_path = nico::apps::default_robot_path();
   double duration = 0.0, speed = 1.0, max_age = 0.5, watchdog = 0.3, stereo_rate = 0.0;
   bool calibrate = false, quiet = false, json = false;
   nico::sim::SimOptions options;
@@ -60,7 +60,10 @@ int main(int argc, char** argv) {
   CLI::App app("The simulated Nico as an LCM node, real time at 10 Hz (simulated 100 ms per tick).", "nico-sim");
   nico::apps::style_command_line(app);
   nico::apps::add_lcm_url(app, url);
-  app.add_option("--scene", scene, "scene name (reach, joint_attention) or MJCF path")->type_name("NAME|PATH");
+  nico::apps::add_robot(app, robot_path);
+  app.add_option("--scene", scene, "the robot's scene by role (reach, calibration, joint_attention) or MJCF path")
+      ->type_name("NAME|PATH")
+      ->capture_default_str();
   app.add_option("--seed", options.seed, "seed of the encoders' power-on offsets and the gyro noise")
       ->type_name("N")
       ->check(nico::apps::non_negative());
@@ -100,7 +103,7 @@ int main(int argc, char** argv) {
       ->type_name("S")
       ->check(nico::apps::non_negative());
   app.add_flag("--calibrate", calibrate, "calibrate the encoders at start (lock-step, before real time)");
-  app.add_option("--joints", joints_path, "joint table for --calibrate (default models/nico/joints.csv)")
+  app.add_option("--joints", joints_path, "joint table for --calibrate (default: the robot's joint_table)")
       ->type_name("PATH");
   app.add_option("--stereo-rate", stereo_rate,
                  "publish peripheral stereo pairs on NICO_STEREO this often per simulated second [Hz]; 0 = off, "
@@ -130,7 +133,7 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {
-    nico::sim::Simulator sim(nico::apps::scene_path(scene), options);
+    nico::sim::Simulator sim(nico::apps::scene_path(scene, nico::body::RobotDescription::load(robot_path)), options);
     nico::runtime::LcmBus bus(url);
     nico::apps::SimNodeOptions node_options;
     node_options.freshness.max_age_us = static_cast<int64_t>(max_age * 1e6);
@@ -139,8 +142,9 @@ int main(int argc, char** argv) {
     nico::apps::SimNode node(sim, bus, node_options);
     if (calibrate) {
       const auto table =
-          nico::drivers::JointTable::load_csv(joints_path.empty() ? nico::apps::joint_table_path() : joints_path);
-      node.set_calibration(nico::drivers::calibrate(sim.motors(), table).joints);
+          nico::drivers::JointTable::load_csv(joints_path.empty() ? sim.robot().joint_table : joints_path);
+      const auto plan = nico::drivers::CalibrationPlan::from_description(sim.robot(), table);
+      node.set_calibration(nico::drivers::calibrate(sim.motors(), table, plan).joints);
     }
     if (stereo_rate > 0)  // in simulated time: one pair every round(10 Hz / rate) ticks
       node.add_tick_hook(nico::apps::StereoPublisher(sim, stereo_rate, stereo_resolution));

@@ -71,24 +71,6 @@ int8_t status_state(control::ReachState state, bool watchdog) {
   return Status::FAILED;
 }
 
-const std::vector<std::string>& default_neck_joints() {
-  static const std::vector<std::string> joints = {"neck_pitch", "neck_roll", "neck_pan", "head_pitch"};
-  return joints;
-}
-
-Eigen::Matrix3d default_eye_in_imu() {
-  constexpr double kBabbleEyeTiltRad = 0.5;
-  Eigen::Matrix3d eye_axes;  // columns: eye X, Y, Z in the head frame with the eyes untilted
-  eye_axes << 0, 0, 1, -1, 0, 0, 0, -1, 0;
-  return Eigen::AngleAxisd(kBabbleEyeTiltRad, Eigen::Vector3d::UnitY()).toRotationMatrix() * eye_axes;
-}
-
-const std::vector<std::string>& default_reach_joints() {
-  static const std::vector<std::string> joints = {"right_shoulder_roll",   "right_shoulder_pitch", "right_elbow_pitch",
-                                                  "right_lower_arm_twist", "right_wrist_roll",     "right_wrist_twist"};
-  return joints;
-}
-
 ReachNode::ReachNode(control::ReachController& controller, runtime::LcmBus& bus, ReachNodeOptions options)
     : controller_(controller),
       bus_(bus),

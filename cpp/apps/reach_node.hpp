@@ -28,22 +28,13 @@ namespace nico::apps {
 /// rejected FAILED; while the watchdog holds, HOLDING whatever the controller's state.
 int8_t status_state(control::ReachState state, bool watchdog);
 
-/// The right arm's joints, in the forward model's input order.
-const std::vector<std::string>& default_reach_joints();
-/// The neck joints whose motion gates the gyro's integration (nico.body.kinematics.NECK_JOINTS).
-const std::vector<std::string>& default_neck_joints();
-/// Nico's eye frame's axes in its head gyro's frame (v_gyro = E v_eye) with the eyes at the babble keyframe's
-/// tilt (0.5 rad, pans 0), where the forward model is learned: eye X right, Y down, Z forward; gyro x forward,
-/// y left, z up, tilted with the eyes about y.
-Eigen::Matrix3d default_eye_in_imu();
-
 struct ReachNodeOptions {
-  std::vector<std::string> joints = default_reach_joints();      ///< θ order of the controller
-  std::vector<std::string> neck_joints = default_neck_joints();  ///< the controller's neck posture, in order
-  runtime::FreshnessOptions freshness;                           ///< for every incoming channel
-  int64_t watchdog_us = 300000;  ///< hold once the newest joint state is older than this [us]
-  double retarget_mm = 1.0;      ///< a target that moved less than this does not restart the reach [mm]
-  double max_velocity = 0.0;     ///< joint_command_t max_velocity [rad/s]; 0 = driver default
+  std::vector<std::string> joints;       ///< θ order of the controller (a robot's arm.joints)
+  std::vector<std::string> neck_joints;  ///< the controller's neck posture, in order (a robot's head.neck_joints)
+  runtime::FreshnessOptions freshness;   ///< for every incoming channel
+  int64_t watchdog_us = 300000;          ///< hold once the newest joint state is older than this [us]
+  double retarget_mm = 1.0;              ///< a target that moved less than this does not restart the reach [mm]
+  double max_velocity = 0.0;             ///< joint_command_t max_velocity [rad/s]; 0 = driver default
   /// Step from θ~, the integral of the node's own commands, once a reach is under way (Table 4.1), reading the
   /// encoders only at its start: stepping from the measured θ, the servos' steady-state sag under gravity cancels
   /// the small steps near the target and the reach stalls short of it. False: every step from the encoders.
@@ -101,10 +92,10 @@ class ReachNode {
   runtime::LcmBus& bus_;
   ReachNodeOptions options_;
   runtime::FreshnessCheck state_fresh_, target_fresh_, hand_fresh_, stereo_fresh_, imu_fresh_;
-  std::optional<Eigen::VectorXd> theta_deg_;  // newest accepted joint state
-  std::optional<Eigen::VectorXd> neck_deg_;   // its neck joints, when it had them all
+  std::optional<Eigen::VectorXd> theta_deg_;    // newest accepted joint state
+  std::optional<Eigen::VectorXd> neck_deg_;     // its neck joints, when it had them all
   std::optional<Eigen::VectorXd> theta_tilde_;  // θ~: the latest command of the reach under way
-  std::optional<Eigen::Vector3d> hand_mm_;    // newest perceived hand, used once
+  std::optional<Eigen::Vector3d> hand_mm_;      // newest perceived hand, used once
   int64_t hand_utime_ = 0;
   std::optional<vision::StereoRig> rig_;
   std::unique_ptr<vision::StereoPipeline> pipeline_;  // for the frames' resolution

@@ -10,8 +10,6 @@
 namespace nico::apps {
 
 namespace {
-const std::string kLeftCamera = "left_eye_peripheral";
-const std::string kRightCamera = "right_eye_peripheral";
 
 void fill_image(nico_lcm::image_t& image, sim::CameraRenderer& renderer, const std::string& camera,
                 sim::Resolution resolution, int64_t utime) {
@@ -50,12 +48,12 @@ StereoPublisher::StereoPublisher(sim::Simulator& sim, double rate_hz, sim::Resol
   every_ticks_ = std::max(1, static_cast<int>(std::lround(tick_hz / rate_hz)));
 }
 
-void StereoPublisher::operator()(sim::Simulator&, runtime::LcmBus& bus, int64_t utime) {
+void StereoPublisher::operator()(sim::Simulator& sim, runtime::LcmBus& bus, int64_t utime) {
   if (ticks_++ % every_ticks_ != 0) return;
   nico_lcm::stereo_image_t pair;
   pair.utime = utime;
-  fill_image(pair.left, *renderer_, kLeftCamera, resolution_, utime);
-  fill_image(pair.right, *renderer_, kRightCamera, resolution_, utime);
+  fill_image(pair.left, *renderer_, sim.robot().left_camera, resolution_, utime);
+  fill_image(pair.right, *renderer_, sim.robot().right_camera, resolution_, utime);
   const auto bytes = runtime::encode_message(pair);
   bus.publish(runtime::kStereoChannel, bytes.data(), bytes.size());
   ++published_;

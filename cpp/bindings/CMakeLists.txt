@@ -1,6 +1,6 @@
 # nico._core: the pybind11 module, one small file per concern.
 find_package(pybind11 CONFIG REQUIRED)
-pybind11_add_module(_core module.cpp learning.cpp sim.cpp sim_camera.cpp runtime.cpp)
+pybind11_add_module(_core module.cpp body.cpp learning.cpp sim.cpp sim_camera.cpp runtime.cpp)
 target_link_libraries(_core PRIVATE nico::learning nico::vision nico::sim nico::runtime)
 target_compile_definitions(_core PRIVATE
   NICO_VERSION="${PROJECT_VERSION}"

@@ -5,6 +5,7 @@
 
 namespace nico::bindings {
 void bind_learning(pybind11::module_& m);
+void bind_body(pybind11::module_& m);
 void bind_drivers(pybind11::module_& m);
 void bind_sim(pybind11::module_& m);
 void bind_sim_camera(pybind11::module_& m);

@@ -193,8 +193,9 @@ void bind_drivers(py::module_& m) {
       .def_readwrite("stages", &CalibrationPlan::stages)
       .def_readwrite("park", &CalibrationPlan::park)
       .def("joints", &CalibrationPlan::joints)
-      .def("validate", &CalibrationPlan::validate, py::arg("table"));
-  m.def("nico_calibration_plan", &nico_calibration_plan, py::arg("table"), "Nico's safe calibration order.");
+      .def("validate", &CalibrationPlan::validate, py::arg("table"))
+      .def_static("from_description", &CalibrationPlan::from_description, py::arg("robot"), py::arg("table"),
+                  "A robot's safe order (its description's encoder_calibration) for the joints of the table.");
 
   py::class_<CalibrationOptions>(m, "CalibrationOptions",
                                  "Tuning of the calibration (fractions of each joint's range).")
@@ -238,15 +239,15 @@ void bind_drivers(py::module_& m) {
 
   m.def(
       "calibrate",
-      [](MotorDriver& driver, const JointTable& table, const std::optional<CalibrationPlan>& plan,
-         const CalibrationOptions& options, const CalibrationProgressCallback& progress) {
+      [](MotorDriver& driver, const JointTable& table, const CalibrationPlan& plan, const CalibrationOptions& options,
+         const CalibrationProgressCallback& progress) {
         py::gil_scoped_release release;  // Python drivers and callbacks take the GIL back themselves
-        return calibrate(driver, table, plan ? *plan : nico_calibration_plan(table), options, progress);
+        return calibrate(driver, table, plan, options, progress);
       },
-      py::arg("driver"), py::arg("table"), py::arg("plan") = py::none(), py::arg("options") = CalibrationOptions(),
+      py::arg("driver"), py::arg("table"), py::arg("plan"), py::arg("options") = CalibrationOptions(),
       py::arg("progress") = py::none(),
-      "Limiter calibration of every joint of the plan (default: Nico's safe order). Raises a\n"
-      "CalibrationError subclass, with every motor stopped, if a joint fails.");
+      "Limiter calibration of every joint of the plan (CalibrationPlan.from_description: a robot's safe order).\n"
+      "Raises a CalibrationError subclass, with every motor stopped, if a joint fails.");
 }
 
 }  // namespace nico::bindings

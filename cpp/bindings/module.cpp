@@ -28,6 +28,8 @@ PYBIND11_MODULE(_core, m) {
   nico::bindings::bind_control(m);
   nico::bindings::bind_presets(m);
   nico::bindings::bind_gyro_integrator(m);
+  auto body = m.def_submodule("body", "The robot described by data: robot.toml beside its MJCF model.");
+  nico::bindings::bind_body(body);  // before drivers and sim: their signatures name RobotDescription
   auto drivers = m.def_submodule("drivers", "The MotorDriver interface and limiter calibration of the encoders.");
   nico::bindings::bind_drivers(drivers);  // before sim and runtime: their drivers derive from MotorDriver
   auto sim = m.def_submodule("sim", "The MuJoCo 2.2 world (the C++ engine).");

@@ -4,7 +4,10 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
+#include "nico/sim/head_frames.hpp"
+#include "nico/sim/motor_spec.hpp"
 #include "nico/sim/mujoco_errors.hpp"
+#include "nico/sim/robot_check.hpp"
 #include "nico/sim/sim_motor_driver.hpp"
 #include "nico/sim/simulator.hpp"
 #include "nico/sim/world.hpp"
@@ -27,7 +30,13 @@ void bind_simulator(py::module_& m) {
       .def_readwrite("travel_per_rev", &MotorSpec::travel_per_rev)
       .def_readwrite("max_speed", &MotorSpec::max_speed)
       .def_property_readonly("counts_per_unit", &MotorSpec::counts_per_unit);
-  m.def("nico_motor_spec", &nico_motor_spec, py::arg("joint_name"), py::arg("is_slide") = false);
+  m.def("motor_spec", &motor_spec, py::arg("robot"), py::arg("joint_name"),
+        "A joint's motor, by its robot's description.");
+  m.def("check_description", &check_description, py::arg("world"), py::arg("robot"),
+        "Raises DescriptionError listing every joint, site, geom, camera, sensor and keyframe the robot's\n"
+        "description names that the world's model lacks.");
+  m.def("eye_in_imu", &eye_in_imu, py::arg("world"), py::arg("robot"),
+        "The eye frame's axes in the head gyro's frame (v_gyro = E v_eye) at the world's current posture.");
 
   py::class_<GyroOptions>(m, "GyroOptions",
                           "The head gyro's errors; the defaults are the ADXRS150's (models/nico/README.md). Assign "
@@ -63,7 +72,7 @@ void bind_simulator(py::module_& m) {
       .def("joint_positions", &SimTruth::joint_positions, "True joint positions [rad, or m].")
       .def("joint_position", &SimTruth::joint_position, py::arg("joint"))
       .def("joint_velocities", &SimTruth::joint_velocities)
-      .def("hand_ball", &SimTruth::hand_ball, py::arg("side") = "right", "Hand ball centre [m].")
+      .def("hand", &SimTruth::hand, "The end effector, the robot's arm.hand_site [m].")
       .def("site_position", &SimTruth::site_position, py::arg("site"))
       .def("body_pose", &SimTruth::body_pose, py::arg("body"))
       .def("object_positions", &SimTruth::object_positions, "Every mocap body's position [m].")
@@ -94,6 +103,8 @@ void bind_simulator(py::module_& m) {
                         "The simulated robot. Lock-step: tick() advances 100 ms of simulated time;\n"
                         "wrap `motors` in runtime.PacedDriver for real time.")
       .def(py::init<const std::string&, SimOptions>(), py::arg("mjcf_path"), py::arg("options") = SimOptions())
+      .def_property_readonly("robot", &Simulator::robot, py::return_value_policy::copy,
+                             "The robot's description, the robot.toml beside the scene.")
       .def("tick", &Simulator::tick, py::call_guard<py::gil_scoped_release>())
       .def(
           "run",

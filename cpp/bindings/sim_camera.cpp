@@ -151,9 +151,8 @@ void bind_sim_camera(py::module_& m) {
             return std::make_pair(render(r, left, width, height, distorted, std::nullopt),
                                   render(r, right, width, height, distorted, std::nullopt));
           },
-          py::arg("width") = 320, py::arg("height") = 240, py::arg("distorted") = true,
-          py::arg("left") = "left_eye_peripheral", py::arg("right") = "right_eye_peripheral",
-          "Renders a stereo pair (left, right), by default of the peripheral cameras.")
+          py::arg("width"), py::arg("height"), py::arg("distorted") = true, py::kw_only(), py::arg("left"),
+          py::arg("right"), "Renders a stereo pair (left, right): a robot's cameras.left and cameras.right.")
       .def(
           "project",
           [](const CameraRenderer& r, const std::string& camera, const Eigen::Vector3d& point, int width, int height,

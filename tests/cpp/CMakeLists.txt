@@ -17,6 +17,9 @@ target_link_libraries(test_runtime PRIVATE nico::runtime)
 nico_add_gtest(test_sim_node runtime/test_sim_node.cpp)
 target_link_libraries(test_sim_node PRIVATE nico_sim_node)
 
+nico_add_gtest(test_body body/test_robot_description.cpp)
+target_link_libraries(test_body PRIVATE nico::sim)
+
 nico_add_gtest(test_drivers drivers/test_calibration.cpp drivers/test_joint_table.cpp)
 target_link_libraries(test_drivers PRIVATE nico::drivers)
 

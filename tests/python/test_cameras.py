@@ -90,7 +90,7 @@ def test_unsupported_resolution_is_a_clear_error(renderer):
     ):
         renderer.render("left_eye_peripheral", 300, 200)
     with pytest.raises(ValueError, match="1280x960"):
-        renderer.render_stereo(1280, 960)
+        renderer.render_stereo(1280, 960, left=PERIPHERAL[0], right=PERIPHERAL[1])
 
 
 def test_intrinsics_follow_the_mujoco_projection(renderer):
@@ -108,7 +108,7 @@ def test_hand_ball_in_a_stereo_pair_lands_where_its_projection_says(world, rende
     for index, (posture, ball, _) in enumerate(visible_ball_postures(world, renderer, count=5)):
         set_posture(world, **posture)
         for width, height in ((320, 240), (640, 480)):
-            pair = renderer.render_stereo(width, height)
+            pair = renderer.render_stereo(width, height, left=PERIPHERAL[0], right=PERIPHERAL[1])
             marked = []
             for cam, image in zip(PERIPHERAL, pair, strict=True):
                 projection = renderer.project(cam, ball, width, height)

@@ -208,4 +208,8 @@ def test_resume_needs_a_finished_earlier_stage(tmp_path):
     assert out.returncode != 0
     assert "has no results" in out.stderr
     out = nico("develop", "--from", "nowhere", cwd=tmp_path)
-    assert out.returncode != 0 and "--from must be one of" in out.stderr
+    assert out.returncode == 2 and "unknown stage 'nowhere'; one of calibrate, cameras" in out.stderr
+    out = nico("develop", "--stages", "babble,dreaming", cwd=tmp_path)
+    assert out.returncode == 2 and "unknown stage 'dreaming'" in out.stderr
+    out = nico("develop", "--stages", "train", cwd=tmp_path)
+    assert out.returncode == 2 and "need --out" in out.stderr

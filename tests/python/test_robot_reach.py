@@ -5,10 +5,10 @@ import numpy as np
 import pytest
 from nico.body.kinematics import ARM_JOINTS, ArmKinematics
 from nico.core import vision
+from nico.core.robot_description import NICO
 from nico.skills.babbling import BabbleConfig, Babbler
 from nico.skills.reaching import itga_protocols as reaching
 from nico.skills.robot_reacher import (
-    REST_POSTURE_RAD,
     RobotReachConfig,
     RobotReacher,
     point_on_robot,
@@ -88,7 +88,7 @@ def test_the_robot_perceives_with_the_calibration_it_is_given(reacher, tmp_path)
     calibrated = RobotReacher(reacher.robot, reacher.net, RobotReachConfig(camera_yaml=str(long_focus)))
     _, postures = reaching.visible_targets(arm, true_rig, 1, np.random.default_rng(3), border_margin_px=60.0)
     reacher.robot.sim.scene.set_position("target", target_positions(arm, postures)[0])
-    reacher.robot.command_positions(dict(zip(ARM_JOINTS, REST_POSTURE_RAD, strict=True)))  # out of view
+    reacher.robot.command_positions(dict(zip(ARM_JOINTS, NICO.arm_rest, strict=True)))  # out of view
     for _ in range(15):
         reacher.robot.tick()
     seen_true, seen_calibrated = (r.perceive("target_ball", 640) for r in (reacher, calibrated))

@@ -5,6 +5,7 @@ control, ground truth kept apart, and lock-step and real-time stepping."""
 import numpy as np
 import pytest
 from nico._core import drivers, runtime, sim
+from nico.core.paths import scene_path
 from nico.robot import encoder_calibration as calib
 
 
@@ -21,7 +22,7 @@ def test_counts_are_integers_with_seeded_hidden_offsets():
 
 def test_counts_per_unit_is_encoder_times_gear():
     s = calib.simulator()
-    spec = sim.nico_motor_spec("neck_pitch", False)
+    spec = sim.motor_spec(s.robot, "neck_pitch")
     assert spec.counts_per_unit == pytest.approx(64 * 141 / (2 * np.pi))
     assert s.motors.counts_per_unit(s.motors.joint_index("neck_pitch")) == pytest.approx(spec.counts_per_unit)
 
@@ -51,7 +52,7 @@ def test_gyro_noise_bias_and_truth():
     options.gyro = sim.GyroOptions.ideal()
     options.gyro.noise_density = 0.02 * np.sqrt(2 * options.tick_seconds)  # sigma 0.02 rad/s per tick
     options.gyro.bias = np.array([0.01, 0.0, -0.03])
-    s = sim.Simulator(str(calib.scene_path("reach")), options)
+    s = sim.Simulator(str(scene_path("reach")), options)
     samples = []
     for _ in range(300):
         s.tick()
@@ -66,7 +67,7 @@ def test_the_default_gyro_is_the_adxrs150():
     options = sim.GyroOptions()
     assert options.noise_density == pytest.approx(np.radians(0.05))  # 0.05 deg/s/sqrt(Hz)
     assert options.scale_error == 0.08 and options.bias_instability > 0
-    s = sim.Simulator(str(calib.scene_path("reach")), sim.SimOptions())
+    s = sim.Simulator(str(scene_path("reach")), sim.SimOptions())
     assert np.all(np.abs(s.gyro.scale_factors - 1) <= 0.08) and np.any(s.gyro.scale_factors != 1)
     ideal = sim.GyroOptions.ideal()
     assert ideal.noise_density == ideal.scale_error == ideal.bias_instability == 0
@@ -79,10 +80,10 @@ def test_scene_control_and_truth_are_separate_from_the_driver():
     assert s.truth.object_positions()["obj_M"] == pytest.approx([0.7, 0.0, 0.72])
     s.scene.set_position("caregiver_head", [1.1, 0.05, 1.0])
     assert s.truth.caregiver_head().position == pytest.approx([1.1, 0.05, 1.0])
-    assert s.truth.hand_ball("left").shape == (3,)
+    assert s.truth.hand() == pytest.approx(s.truth.site_position(s.robot.hand_site))
     with pytest.raises(IndexError, match="mocap"):
         s.scene.set_position("table", [0, 0, 0])
-    for name in ("hand_ball", "object_positions", "encoder_offsets"):
+    for name in ("hand", "object_positions", "encoder_offsets"):
         assert not hasattr(s.motors, name)
 
 

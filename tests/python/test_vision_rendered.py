@@ -150,7 +150,9 @@ def test_out_of_view_ball_is_not_visible(world, renderer):
     truth = eye_frame_mm(renderer, ball)
     left, right = rig.project(truth)
     assert left is None or not rig.left.contains(left)
-    o = vision.ball_pipeline(rig).locate(*renderer.render_stereo(320, 240), "hand_ball")
+    o = vision.ball_pipeline(rig).locate(
+        *renderer.render_stereo(320, 240, left=PERIPHERAL[0], right=PERIPHERAL[1]), "hand_ball"
+    )
     assert not o.visible and "absent" in o.reason
     assert not vision.perception_errors(rig, truth[None])["visible"][0]
 

@@ -88,9 +88,4 @@ CalibrationResult calibrate(MotorDriver& driver, const JointTable& table, const 
   return result;
 }
 
-CalibrationResult calibrate(MotorDriver& driver, const JointTable& table, const CalibrationOptions& options,
-                            const CalibrationProgressCallback& progress) {
-  return calibrate(driver, table, nico_calibration_plan(table), options, progress);
-}
-
 }  // namespace nico::drivers

@@ -39,8 +39,4 @@ using CalibrationProgressCallback = std::function<void(const CalibrationProgress
 CalibrationResult calibrate(MotorDriver& driver, const JointTable& table, const CalibrationPlan& plan,
                             const CalibrationOptions& options = {}, const CalibrationProgressCallback& progress = {});
 
-/// The same with nico_calibration_plan(table).
-CalibrationResult calibrate(MotorDriver& driver, const JointTable& table, const CalibrationOptions& options = {},
-                            const CalibrationProgressCallback& progress = {});
-
 }  // namespace nico::drivers

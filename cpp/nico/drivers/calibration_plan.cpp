@@ -23,19 +23,10 @@ void CalibrationPlan::validate(const JointTable& table) const {
     if (!seen.count(name)) throw std::invalid_argument("calibration plan: parked joint '" + name + "' is in no stage");
 }
 
-CalibrationPlan nico_calibration_plan(const JointTable& table) {
-  const std::vector<std::vector<std::string>> order = {
-      {"shoulder_shrug", "waist", "neck_pitch", "neck_roll", "neck_pan", "head_pitch", "eye_tilt", "left_eye_pan",
-       "right_eye_pan"},
-      {"left_lower_arm_twist", "left_wrist_roll", "left_wrist_twist", "right_lower_arm_twist", "right_wrist_roll",
-       "right_wrist_twist"},
-      {"left_elbow_pitch", "right_elbow_pitch"},
-      {"left_shoulder_pitch", "right_shoulder_pitch"},
-      {"left_shoulder_roll", "right_shoulder_roll"},
-  };
+CalibrationPlan CalibrationPlan::from_description(const body::RobotDescription& robot, const JointTable& table) {
   CalibrationPlan plan;
   std::set<std::string> named;
-  for (const auto& stage : order) {
+  for (const auto& stage : robot.calibration_stages) {
     std::vector<std::string> present;
     for (const auto& name : stage) {
       named.insert(name);
@@ -47,8 +38,9 @@ CalibrationPlan nico_calibration_plan(const JointTable& table) {
   for (const auto& joint : table.joints())
     if (!named.count(joint.name)) rest.push_back(joint.name);
   if (!rest.empty()) plan.stages.push_back(rest);
-  for (const char* elbow : {"left_elbow_pitch", "right_elbow_pitch"})
-    if (table.contains(elbow)) plan.park[elbow] = 0.3;
+  for (const auto& [joint, position] : robot.calibration_park)
+    if (table.contains(joint)) plan.park[joint] = position;
+  plan.validate(table);
   return plan;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "nico/body/robot_description.hpp"
 #include "nico/drivers/joint_table.hpp"
 
 namespace nico::drivers {
@@ -21,18 +22,10 @@ struct CalibrationPlan {
   std::vector<std::string> joints() const;
   /// Throws std::invalid_argument for a joint twice, or one the table does not have.
   void validate(const JointTable& table) const;
-};
 
-/// Nico's safe order (thesis §3.1.3 calibrates each motor against its limiter):
-///  1. torso and head: shrug, waist, the neck, head and eye joints. Nothing of the arms is near
-///     them, and nothing they move can hit the table.
-///  2. the distal arm joints, both arms: lower-arm twist, wrist roll, wrist twist. Small, light,
-///     and their sweeps stay clear of the body.
-///  3. the elbows, which then park nearly straight (0.3 rad) so that the hands clear the head
-///     while the shoulders sweep;
-///  4. shoulder pitch, both arms;
-///  5. shoulder roll, both arms; then the elbows return to where they started.
-/// Joints of the table that this order does not name come last, one stage together.
-CalibrationPlan nico_calibration_plan(const JointTable& table);
+  /// A robot's safe order (its description's encoder_calibration stages and park positions) for the
+  /// joints of `table`; joints no stage names come last, one stage together.
+  static CalibrationPlan from_description(const body::RobotDescription& robot, const JointTable& table);
+};
 
 }  // namespace nico::drivers

@@ -39,7 +39,7 @@ struct GyroOptions {
   double bias_instability = adxrs150::kBiasInstability;
   double bias_correlation_s = adxrs150::kBiasCorrelationSeconds;  ///< its correlation time [s], > 0
   Eigen::Vector3d bias = Eigen::Vector3d::Zero();  ///< constant bias per axis (what power-on zeroing left) [rad/s]
-  std::string sensor = "head_gyro";                ///< name of the model's gyro sensor
+  std::string sensor;  ///< the model's gyro sensor; empty: the robot description's head.gyro_sensor
 
   /// No noise, bias or scale error: the reports are the true mean rates (for tests that need ground truth).
   static GyroOptions ideal();

@@ -1,8 +1,8 @@
 #pragma once
 /// The simulated motors' hardware: DC motors with a gearhead and an optical encoder on the
-/// motor shaft, sized like the Micromo (Faulhaber) miniature motors the thesis's Nico used.
+/// motor shaft, as the robot's description (robot.toml, [motors]) gives them.
 
-#include <string>
+#include "nico/body/robot_description.hpp"
 
 namespace nico::sim {
 
@@ -16,9 +16,7 @@ struct MotorSpec {
   double counts_per_unit() const { return counts_per_rev * gear_ratio / travel_per_rev; }
 };
 
-/// Nico's motor for a joint, by joint name: eyes 76:1, neck and shoulders 141:1, waist 246:1,
-/// elbows, lower-arm twists 66:1, wrists 43:1, and the shrug's 14:1 gearhead into its 20:1 worm
-/// lifting the shoulders on a 25 mm lever (about 8.8 um per count).
-MotorSpec nico_motor_spec(const std::string& joint_name, bool is_slide);
+/// The motor of a joint, from its robot's description.
+MotorSpec motor_spec(const body::RobotDescription& robot, const std::string& joint_name);
 
 }  // namespace nico::sim

@@ -10,8 +10,8 @@
 
 namespace nico::sim {
 
-SimTruth::SimTruth(const World& world, const std::vector<MotorModel>& motors, const Gyro& gyro)
-    : world_(world), motors_(motors), gyro_(gyro) {}
+SimTruth::SimTruth(const World& world, const std::vector<MotorModel>& motors, const Gyro& gyro, std::string hand_site)
+    : world_(world), motors_(motors), gyro_(gyro), hand_site_(std::move(hand_site)) {}
 
 Eigen::VectorXd SimTruth::joint_positions() const { return world_.joint_positions(); }
 
@@ -24,12 +24,6 @@ Eigen::VectorXd SimTruth::joint_velocities() const {
   Eigen::VectorXd v(world_.joints().size());
   for (int j = 0; j < v.size(); ++j) v[j] = world_.mj_data()->qvel[m->jnt_dofadr[j]];
   return v;
-}
-
-Eigen::Vector3d SimTruth::hand_ball(const std::string& side) const {
-  if (side != "right" && side != "left")
-    throw std::invalid_argument("hand side must be 'right' or 'left', not '" + side + "'");
-  return world_.site_position(side + "_hand_ball");
 }
 
 Eigen::Vector3d SimTruth::site_position(const std::string& site) const { return world_.site_position(site); }

@@ -22,14 +22,14 @@ struct Pose {
 
 class SimTruth {
  public:
-  SimTruth(const World& world, const std::vector<MotorModel>& motors, const Gyro& gyro);
+  SimTruth(const World& world, const std::vector<MotorModel>& motors, const Gyro& gyro, std::string hand_site);
 
   /// True joint positions in World::joints() order [rad, or m].
   Eigen::VectorXd joint_positions() const;
   double joint_position(const std::string& joint) const;
   Eigen::VectorXd joint_velocities() const;
-  /// Centre of a hand's end-effector ball, side "right" or "left" [m].
-  Eigen::Vector3d hand_ball(const std::string& side = "right") const;
+  /// The end effector: the reaching arm's hand site (the robot description's arm.hand_site) [m].
+  Eigen::Vector3d hand() const { return site_position(hand_site_); }
   Eigen::Vector3d site_position(const std::string& site) const;
   /// Pose of any body; throws std::out_of_range if absent.
   Pose body_pose(const std::string& body) const;
@@ -46,6 +46,7 @@ class SimTruth {
   const World& world_;
   const std::vector<MotorModel>& motors_;
   const Gyro& gyro_;
+  std::string hand_site_;
 };
 
 }  // namespace nico::sim

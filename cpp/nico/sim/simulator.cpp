@@ -6,12 +6,19 @@
 #include <random>
 #include <stdexcept>
 
+#include "nico/sim/motor_spec.hpp"
+#include "nico/sim/robot_check.hpp"
 #include "nico/sim/sim_motor_driver.hpp"
 
 namespace nico::sim {
 
 Simulator::Simulator(const std::string& mjcf_path, SimOptions options)
-    : options_(std::move(options)), world_(std::make_unique<World>(mjcf_path)) {
+    : options_(std::move(options)),
+      world_(std::make_unique<World>(mjcf_path)),
+      robot_(body::RobotDescription::beside(mjcf_path)) {
+  check_description(*world_, robot_);
+  if (options_.keyframe.empty()) options_.keyframe = robot_.power_on_keyframe;
+  if (options_.gyro.sensor.empty()) options_.gyro.sensor = robot_.gyro_sensor;
   if (!(options_.tick_seconds > 0) || options_.max_offset_counts < 0)
     throw std::invalid_argument("simulator: tick_seconds must be > 0 and max_offset_counts >= 0");
   original_joints_ = world_->joints();
@@ -36,12 +43,12 @@ Simulator::Simulator(const std::string& mjcf_path, SimOptions options)
     const double stall = m->actuator_forcelimited[actuator] ? m->actuator_forcerange[2 * actuator + 1] : 1e3;
     const double kp = m->actuator_gainprm[actuator * mjNGAIN];
     const int64_t o = offset(rng);
-    motors_.emplace_back(nico_motor_spec(joint.name, joint.is_slide), stall, kp, o, phase(rng));
+    motors_.emplace_back(motor_spec(robot_, joint.name), stall, kp, o, phase(rng));
   }
-  if (!options_.keyframe.empty()) world_->reset_to_keyframe(options_.keyframe);
+  world_->reset_to_keyframe(options_.keyframe);
   gyro_ = std::make_unique<Gyro>(*world_, options_.gyro, options_.seed ^ 0x9e3779b97f4a7c15ULL);
   scene_ = std::make_unique<Scene>(*world_);
-  truth_ = std::make_unique<SimTruth>(*world_, motors_, *gyro_);
+  truth_ = std::make_unique<SimTruth>(*world_, motors_, *gyro_, robot_.hand_site);
   driver_ = std::make_unique<SimMotorDriver>(*this);
   for (int j = 0; j < static_cast<int>(motors_.size()); ++j) motors_[j].stop(joint_position(j));
   gyro_->sample(utime());

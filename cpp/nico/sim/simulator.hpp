@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "nico/body/robot_description.hpp"
 #include "nico/sim/gyro.hpp"
 #include "nico/sim/motor_model.hpp"
 #include "nico/sim/scene.hpp"
@@ -22,7 +23,7 @@ class SimMotorDriver;
 struct SimOptions {
   uint64_t seed = 0;                    ///< seeds the power-on offsets and the gyro noise
   int64_t max_offset_counts = 1 << 20;  ///< power-on offsets are uniform in [-max, max] [counts]
-  std::string keyframe = "home";        ///< power-on posture ("" = the model's qpos0)
+  std::string keyframe;                 ///< power-on posture (empty: the robot description's postures.power_on)
   double tick_seconds = 0.1;            ///< simulated time per tick [s]
   /// Steel limiter pins: joint limits nearly rigid (solimp 0.999), so a joint stalled against
   /// its limiter sits within a small fraction of an encoder count of the joint table's value.
@@ -32,8 +33,9 @@ struct SimOptions {
 
 class Simulator {
  public:
-  /// Loads the scene and powers the robot on; throws std::runtime_error for a bad model (one
-  /// whose joints lack a position actuator named after them, or without a gyro sensor).
+  /// Loads the scene and the robot.toml beside it, and powers the robot on. Throws std::runtime_error for a
+  /// bad model (one whose joints lack a position actuator named after them, or without a gyro sensor), and
+  /// body::DescriptionError for a missing description or one the model contradicts.
   explicit Simulator(const std::string& mjcf_path, SimOptions options = {});
   ~Simulator();
   Simulator(const Simulator&) = delete;
@@ -47,6 +49,8 @@ class Simulator {
   int64_t utime() const;
   int64_t ticks() const { return ticks_; }
   const SimOptions& options() const { return options_; }
+  /// The robot's description (the robot.toml beside the scene).
+  const body::RobotDescription& robot() const { return robot_; }
 
   World& world() { return *world_; }
   /// The motors, as the robot's driver sees them.
@@ -66,7 +70,8 @@ class Simulator {
 
  private:
   SimOptions options_;
-  std::unique_ptr<World> world_;
+  std::unique_ptr<World> world_;  // before robot_: a model that does not load is the first error
+  body::RobotDescription robot_;
   std::vector<JointInfo> original_joints_;
   std::vector<int> actuator_of_;
   std::vector<MotorModel> motors_;

@@ -16,8 +16,9 @@ import numpy as np
 from nico._core import sim
 from nico.body.kinematics import eye_from_world
 from nico.core.paths import scene_path
+from nico.core.robot_description import NICO
 
-WAIST = "waist"
+WAIST = NICO.trunk_joint
 
 
 def transform(frame: np.ndarray, point: np.ndarray) -> np.ndarray:
@@ -25,7 +26,12 @@ def transform(frame: np.ndarray, point: np.ndarray) -> np.ndarray:
 
 
 class BodyFrames:
-    def __init__(self, scene: str, model_keyframe: str = "babble", home_keyframe: str = "home"):
+    def __init__(
+        self,
+        scene: str,
+        model_keyframe: str = NICO.babble_keyframe,
+        home_keyframe: str = NICO.power_on_keyframe,
+    ):
         self.world = sim.World(str(scene_path(scene)))
         self.model_keyframe = model_keyframe
         self.world.reset_to_keyframe(home_keyframe)

@@ -12,33 +12,27 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 
 from nico._core import sim
-from nico.core.paths import scene_path
+from nico.core.robot_description import NICO, RobotDescription
 
-#: The six right-arm joints the forward model maps from, in input order (θ ∈ R⁶).
-ARM_JOINTS: tuple[str, ...] = (
-    "right_shoulder_roll",
-    "right_shoulder_pitch",
-    "right_elbow_pitch",
-    "right_lower_arm_twist",
-    "right_wrist_roll",
-    "right_wrist_twist",
-)
+#: The reaching arm's joints the forward model maps from, in input order (θ ∈ R⁶ for Nico).
+ARM_JOINTS: tuple[str, ...] = tuple(NICO.arm_joints)
 #: The neck joints that move during neck babbling (§5.1); the eyes stay parallel and fixed in the head.
-NECK_JOINTS: tuple[str, ...] = ("neck_pitch", "neck_roll", "neck_pan", "head_pitch")
+NECK_JOINTS: tuple[str, ...] = tuple(NICO.neck_joints)
 #: The camera whose frame is the eye frame.
-EYE_CAMERA = "left_eye_peripheral"
+EYE_CAMERA = NICO.left_camera
 #: The peripheral stereo pair, left first.
-PERIPHERAL_CAMERAS = (EYE_CAMERA, "right_eye_peripheral")
+PERIPHERAL_CAMERAS = (EYE_CAMERA, NICO.right_camera)
 #: The end-effector ball's site.
-HAND_SITE = "right_hand_ball"
-#: The right shoulder's centre, where the arm line of a point starts.
-SHOULDER_SITE = "right_shoulder"
-ELBOW_SITE = "right_elbow"  #: on the elbow axis (evaluation only: adult-like pointing's forearm)
+HAND_SITE = NICO.hand_site
+#: The shoulder's centre, where the arm line of a point starts.
+SHOULDER_SITE = NICO.shoulder_site
+ELBOW_SITE = NICO.elbow_site  #: on the elbow axis (evaluation only: adult-like pointing's forearm)
 
 
-def eye_from_world(world: sim.World) -> np.ndarray:
-    """4×4 transform world [m] -> eye frame [mm] at the world's current posture (FK must be up to date)."""
-    camera_to_world = np.asarray(world.camera_pose(EYE_CAMERA))
+def eye_from_world(world: sim.World, camera: str = EYE_CAMERA) -> np.ndarray:
+    """4×4 transform world [m] -> eye frame [mm] at the world's current posture (FK must be up to date): the
+    frame of ``camera``, a robot's cameras.left (Nico's by default)."""
+    camera_to_world = np.asarray(world.camera_pose(camera))
     rotation, origin = camera_to_world[:3, :3], camera_to_world[:3, 3]
     transform = np.eye(4)
     transform[:3, :3] = rotation.T * 1000.0
@@ -53,22 +47,25 @@ def to_eye_mm(eye_from_world_: np.ndarray, point_world_m: np.ndarray) -> np.ndar
 class ArmKinematics:
     """Exact f: θ (deg, ``joints`` order) -> hand-ball centre (mm, eye frame) with the rest of the body fixed.
 
-    ``posture`` gives the other joints [rad] (the head's above all); by default the scene's ``babble``
-    keyframe. J is by central differences of f (``step_deg``), which agree with MuJoCo's analytic site
-    Jacobian to far below a millimetre per degree's precision needs.
+    The arm, its hand, the eye camera and the scene are ``robot``'s (Nico by default; ``scene`` is one of its
+    scene roles). ``posture`` gives the other joints [rad] (the head's above all); by default the robot's
+    babbling keyframe. J is by central differences of f (``step_deg``), which agree with MuJoCo's analytic
+    site Jacobian to far below a millimetre per degree's precision needs.
     """
 
     def __init__(
         self,
         scene: str = "reach",
         posture: Mapping[str, float] | None = None,
-        joints: Sequence[str] = ARM_JOINTS,
-        keyframe: str = "babble",
+        joints: Sequence[str] | None = None,
+        keyframe: str | None = None,
         step_deg: float = 1e-3,
+        robot: RobotDescription = NICO,
     ):
-        self.world = sim.World(str(scene_path(scene)))
-        self.world.reset_to_keyframe(keyframe)
-        self.joints = tuple(joints)
+        self.robot = robot
+        self.world = sim.World(robot.scene(scene))
+        self.world.reset_to_keyframe(keyframe or robot.babble_keyframe)
+        self.joints = tuple(joints or robot.arm_joints)
         self._index = np.array([self.world.joint_index(n) for n in self.joints])
         q = self.world.joint_positions.copy()
         for name, value in (posture or {}).items():
@@ -76,7 +73,7 @@ class ArmKinematics:
         self._q = q
         self.world.joint_positions = q
         self.world.forward_kinematics()
-        self.eye_from_world = eye_from_world(self.world)
+        self.eye_from_world = eye_from_world(self.world, robot.left_camera)
         self.step_deg = step_deg
         infos = {j.name: j for j in self.world.joints}
         self.limits_deg = np.degrees([[infos[n].range_min, infos[n].range_max] for n in self.joints])
@@ -91,16 +88,16 @@ class ArmKinematics:
         q[self._index] = np.radians(np.asarray(theta_deg, dtype=float))
         self.world.joint_positions = q
         self.world.forward_kinematics()
-        return to_eye_mm(self.eye_from_world, self.world.site_position(HAND_SITE))
+        return to_eye_mm(self.eye_from_world, self.world.site_position(self.robot.hand_site))
 
     def shoulder_mm(self) -> np.ndarray:
         """The shoulder's centre (both shoulder axes cross there) in the eye frame [mm]."""
-        return to_eye_mm(self.eye_from_world, self.world.site_position(SHOULDER_SITE))
+        return to_eye_mm(self.eye_from_world, self.world.site_position(self.robot.shoulder_site))
 
     def elbow_mm(self, theta_deg: np.ndarray) -> np.ndarray:
         """The elbow (on its axis) at posture θ, in the eye frame [mm]."""
         self(theta_deg)
-        return to_eye_mm(self.eye_from_world, self.world.site_position(ELBOW_SITE))
+        return to_eye_mm(self.eye_from_world, self.world.site_position(self.robot.elbow_site))
 
     def jacobian(self, theta_deg: np.ndarray) -> np.ndarray:
         """J = ∂f/∂θ, 3 × d [mm/deg], by central differences."""

@@ -9,7 +9,7 @@ import typer
 
 from nico.cli.common import emit_json
 from nico.cli.config import configured, option, record
-from nico.experiments.develop import STAGES, DevelopConfig
+from nico.experiments.develop import ANY_ROBOT_STAGES, STAGES, DevelopConfig
 from nico.experiments.run_folder import RunFolder
 
 DEFAULTS = DevelopConfig()
@@ -29,6 +29,16 @@ class DevelopRun:
     from_stage: str = option(
         STAGES[0], f"Resume at this stage of --out's run: {', '.join(STAGES)}.", "--from"
     )
+    stages: str = option(
+        "",
+        "Run only these stages, comma-separated (in their order; the earlier stages' results are read from "
+        "--out). Default: every stage from --from on.",
+    )
+    robot: str = option(
+        DEFAULTS.robot,
+        "The robot to develop: its description, the robot.toml beside its MJCF (default: Nico's, "
+        "models/nico/robot.toml). Another robot runs " + ",".join(ANY_ROBOT_STAGES) + ".",
+    )
 
 
 @configured(DevelopRun)
@@ -42,22 +52,26 @@ def develop(run: DevelopRun, out: str | None, as_json: bool) -> None:
     --no-video, the clips)."""
     from rich.console import Console
 
+    from nico.core import robot_description
     from nico.experiments import report
-    from nico.experiments.develop import Development, StageNotReady
+    from nico.experiments.develop import Development, StageNotReady, plan_stages
 
-    if run.from_stage not in STAGES:
-        raise typer.BadParameter(f"--from must be one of {', '.join(STAGES)}")
-    if run.from_stage != STAGES[0] and out is None:
-        raise typer.BadParameter("--from needs --out: the folder of the run to resume")
+    only = [s.strip() for s in run.stages.split(",") if s.strip()]
+    config = DevelopConfig(seed=run.seed, quick=run.quick, video=run.video, robot=run.robot)
+    try:
+        stages = plan_stages(run.from_stage, only, robot_description.load(run.robot))
+    except (ValueError, robot_description.DescriptionError) as error:
+        raise typer.BadParameter(str(error)) from None
+    if stages[0] != STAGES[0] and out is None:
+        raise typer.BadParameter("--from and --stages after calibrate need --out: the folder of the run")
     console = Console(stderr=as_json)
     folder = RunFolder.create("develop", out)
-    config = DevelopConfig(seed=run.seed, quick=run.quick, video=run.video)
     folder.write_config(record("develop", run) | {"used": config.effective()})
     start = time.perf_counter()
     with console.status("starting") as status:
         development = Development(config, folder.path, lambda stage, text: status.update(f"{stage}: {text}"))
         try:
-            results = development.run(run.from_stage)
+            results = development.run(run.from_stage, only)
         except StageNotReady as error:
             raise typer.BadParameter(str(error)) from None
         except KeyboardInterrupt:

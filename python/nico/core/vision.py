@@ -67,6 +67,7 @@ from nico._core.vision import (
     triangulate_pixels,
 )
 from nico.core.paths import models_dir
+from nico.core.robot_description import NICO, RobotDescription
 
 __all__ = [
     "NICO_BASELINE_MM",
@@ -130,8 +131,12 @@ RESOLUTIONS: tuple[tuple[int, int], ...] = ((80, 60), (160, 120), (320, 240), (6
 #: Radius of the phi 19.05 mm end-effector and target balls [mm].
 BALL_RADIUS_MM = 19.05 / 2
 
-# Geom names in the model files -> object names of the vision defaults.
-_GEOM_OBJECTS = {"right_hand_ball": "hand_ball", "left_hand_ball": "hand_ball", "target_ball": "target_ball"}
+# Geom names in the model files -> object names of the vision defaults: Nico's hand balls are "hand_ball".
+_GEOM_OBJECTS = {
+    NICO.hand_geom: "hand_ball",
+    **dict.fromkeys(NICO.other_hand_geoms, "hand_ball"),
+    "target_ball": "target_ball",
+}
 
 
 def _model_files(paths: Iterable[str | Path] | None) -> list[Path]:
@@ -167,31 +172,33 @@ def peripheral_rig_from_model(
     height: int | None = None,
     k1: float = NICO_DEFAULT_K1,
     k2: float = NICO_DEFAULT_K2,
-    model: str | Path | None = None,
+    robot: RobotDescription = NICO,
 ) -> StereoRig:
-    """The parallel peripheral stereo rig with fovy and baseline read from ``models/nico/nico.xml``.
+    """The parallel stereo rig of ``robot``'s cameras.left and cameras.right with fovy and baseline read from
+    its model (Nico's ``models/nico/nico.xml`` by default).
 
     Intrinsics are the simulator's (square pixels, principal point at the image centre, fy from fovy);
     K1/K2 default to the simulator's peripheral lens until calibration replaces them. ``height`` defaults to
     the 4:3 height of ``width``.
     """
     height = height_of(width) if height is None else height
-    path = Path(model) if model is not None else models_dir() / "nico" / "nico.xml"
-    root = ET.parse(path).getroot()
-    left, fovy_left = _camera_position_m(root, "left_eye_peripheral")
-    right, fovy_right = _camera_position_m(root, "right_eye_peripheral")
+    root = ET.parse(robot.model).getroot()
+    left, fovy_left = _camera_position_m(root, robot.left_camera)
+    right, fovy_right = _camera_position_m(root, robot.right_camera)
     baseline_mm = float(np.linalg.norm(left - right) * 1000.0)
     cam_left = CameraModel.from_fovy(width, height, fovy_left, k1, k2)
     cam_right = CameraModel.from_fovy(width, height, fovy_right, k1, k2)
     return StereoRig.parallel(cam_left, cam_right, baseline_mm)
 
 
-def robot_rig(width: int = 320, calibration: str | Path | None = None) -> StereoRig:
+def robot_rig(
+    width: int = 320, calibration: str | Path | None = None, robot: RobotDescription = NICO
+) -> StereoRig:
     """The peripheral rig the robot perceives with at ``width`` (4:3): its own stereo calibration (a
     stereo.yaml of ``nico calibrate-cameras`` or ``nico develop``'s cameras stage) scaled to that resolution,
     or, without one, the simulator's true cameras (``peripheral_rig_from_model``)."""
     if calibration is None:
-        return peripheral_rig_from_model(width)
+        return peripheral_rig_from_model(width, robot=robot)
     return load_stereo_yaml(str(calibration)).scaled_to(width, height_of(width))
 
 

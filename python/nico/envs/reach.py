@@ -26,7 +26,7 @@ from nico.core import vision
 from nico.robot.handle import Robot
 from nico.skills.babbling import BabbleConfig, ready_robot
 from nico.skills.reaching.itga_protocols import visible_targets
-from nico.skills.robot_reacher import REST_POSTURE_RAD, target_positions
+from nico.skills.robot_reacher import target_positions
 
 REWARDS = ("distance", "sparse")
 POSITION_BOUND_MM = 2000.0  #: the observation space's bound on any perceived coordinate
@@ -105,7 +105,7 @@ class NicoReachEnv(gym.Env):
         self.frame = eye_from_world(self.robot.sim.world)  # the head is fixed: one eye frame per robot
         self.target_posture_deg, self.target_world_m = self._reachable_target()
         self.robot.sim.scene.set_position("target", self.target_world_m)
-        self._hold(REST_POSTURE_RAD)
+        self._hold(np.asarray(self.robot.description.arm_rest))
         seen = self._perceive("target_ball", self.target_world_m)
         self.target_seen_mm = seen if seen is not None else to_eye_mm(self.frame, self.target_world_m)
         self._hold(self.limits_rad.mean(axis=1))

@@ -10,14 +10,15 @@ from __future__ import annotations
 
 import dataclasses
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import numpy as np
 
 from nico.body.kinematics import ArmKinematics
-from nico.core import vision
+from nico.core import robot_description, vision
 from nico.core.learning import Rbfn
+from nico.core.robot_description import RobotDescription
 from nico.experiments import attention_figures, robot_reach, videos
 from nico.experiments import reach_tests as reach_experiment
 from nico.experiments.peers import forward_models
@@ -34,6 +35,9 @@ from nico.skills.reaching import reachability
 from nico.skills.robot_reacher import RobotReachConfig, RobotReacher, point_on_robot
 
 STAGES = ("calibrate", "cameras", "babble", "train", "reach", "point", "joint_attention", "peers")
+#: The stages any described robot runs; the later ones are written for Nico (its joint-attention scene, its
+#: trunk turn, the thesis's pointing).
+ANY_ROBOT_STAGES = STAGES[:5]
 
 
 @dataclasses.dataclass
@@ -48,6 +52,7 @@ class DevelopConfig:
     video: bool = (
         True  #: short clips of babbling, reaching, pointing and joint attention (experiments.videos)
     )
+    robot: str = ""  #: the robot's description (robot.toml); "" = Nico's
 
     def effective(self) -> DevelopConfig:
         if not self.quick:
@@ -55,6 +60,22 @@ class DevelopConfig:
         return dataclasses.replace(
             self, samples=150, camera_views=8, stereo_views=5, targets=25, pointing_targets=8, quick=False
         )
+
+
+def plan_stages(start: str, only: Sequence[str] | None, robot: RobotDescription) -> list[str]:
+    """The stages a run takes: those ``only`` names (in STAGES order), else every stage from ``start`` on.
+    ValueError for an unknown stage, or one ``robot`` cannot run."""
+    for stage in [start, *(only or ())]:
+        if stage not in STAGES:
+            raise ValueError(f"unknown stage '{stage}'; one of {', '.join(STAGES)}")
+    stages = [s for s in STAGES if s in only] if only else list(STAGES[STAGES.index(start) :])
+    beyond = [s for s in stages if s not in ANY_ROBOT_STAGES]
+    if beyond and robot.path != robot_description.NICO.path:
+        raise ValueError(
+            f"stages {', '.join(beyond)} run on Nico only; {robot.name} runs {','.join(ANY_ROBOT_STAGES)} "
+            "(--stages)"
+        )
+    return stages
 
 
 class StageNotReady(RuntimeError):
@@ -69,6 +90,7 @@ class Development:
         self.config = config.effective()
         self.folder = folder
         self.say = on_stage or (lambda stage, text: None)
+        self.body = robot_description.load(config.robot)
         self.robot = None
         self.results: dict[str, dict] = {}
         self.model: reaching.ForwardModel | None = None
@@ -90,14 +112,14 @@ class Development:
             )
         return RunFolder(path.parent).read_metrics()
 
-    def run(self, start: str = "calibrate") -> dict:
-        if start not in STAGES:
-            raise ValueError(f"unknown stage '{start}'; one of {', '.join(STAGES)}")
+    def run(self, start: str = "calibrate", only: Sequence[str] | None = None) -> dict:
+        """The stages from ``start`` on, or just the stages ``only`` names (in STAGES order); the results of
+        the stages before the first one run are read from the folder."""
+        stages = plan_stages(start, only, self.body)
         self.folder.mkdir(parents=True, exist_ok=True)
-        begin = STAGES.index(start)
-        for stage in STAGES[:begin]:
+        for stage in STAGES[: STAGES.index(stages[0])]:
             self.results[stage] = {**self._load(stage), "resumed": True}
-        for stage in STAGES[begin:]:
+        for stage in stages:
             t0 = time.perf_counter()
             metrics = getattr(self, f"_{stage}")()
             metrics["wall_s"] = time.perf_counter() - t0
@@ -113,7 +135,10 @@ class Development:
 
     def _babble_config(self) -> BabbleConfig:
         return BabbleConfig(
-            samples=self.config.samples, seed=self.config.seed, camera_yaml=self._calibration()
+            samples=self.config.samples,
+            seed=self.config.seed,
+            camera_yaml=self._calibration(),
+            robot=self.config.robot,
         )
 
     def _power_on(self):
@@ -135,7 +160,9 @@ class Development:
 
     def _cameras(self) -> dict:
         c = self.config
-        config = cc.CalibrationConfig(views=c.camera_views, stereo_views=c.stereo_views, seed=c.seed)
+        config = cc.CalibrationConfig(
+            views=c.camera_views, stereo_views=c.stereo_views, seed=c.seed, robot=c.robot
+        )
         total = c.camera_views * len(config.cameras) + c.stereo_views
         done = [0]
 
@@ -200,6 +227,7 @@ class Development:
             targets=self.config.targets,
             pointing_targets=self.config.pointing_targets,
             seed=self.config.seed + 100,
+            robot=self.config.robot,
         )
 
     def _reach(self) -> dict:
@@ -244,7 +272,7 @@ class Development:
         count = max(3, config.targets // 10)
         results = robot_reach.reaches(
             reacher,
-            robot_reach.targets(count, config.seed + 4),
+            robot_reach.targets(count, config.seed + 4, self.body),
             lambda k: self.say("reach", f"on the robot: target {k}/{count}"),
         )
         return robot_reach.summary(results, self.robot.sim.time - sim_before)

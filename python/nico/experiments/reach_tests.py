@@ -14,7 +14,8 @@ from pathlib import Path
 import numpy as np
 
 from nico.body.kinematics import ArmKinematics
-from nico.core import control, model_selection, vision
+from nico.core import control, model_selection, robot_description, vision
+from nico.core.robot_description import RobotDescription
 from nico.experiments import pointing_step, straight_and_curved
 from nico.experiments.figures import pyplot, save_figure
 from nico.experiments.thesis_numbers import thesis
@@ -39,6 +40,11 @@ class ReachConfig:
     #: that J~'s error and two wrist limits sent 6.6 times the straight distance round stopped 44 mm short
     #: at 300 steps.)
     path_budget_mm: float = 3000.0
+    robot: str = ""  #: the robot's description (robot.toml); "" = Nico's
+
+    @property
+    def description(self) -> RobotDescription:
+        return robot_description.load(self.robot)
 
     def max_steps(self, step_size: float) -> int:
         return int(np.ceil(self.path_budget_mm / step_size))
@@ -59,9 +65,10 @@ def reach_tests(
 ) -> tuple[dict, dict]:
     """Fig. 4.8 (the four variants), Fig. 4.10 (small steps) and the §4.3 protocol on reachable targets seen
     at the babbling resolution. Returns (tests, the first ten Cartesian paths per variant)."""
-    arm = ArmKinematics()
-    rig = vision.peripheral_rig_from_model(width)
-    fine_rig = vision.peripheral_rig_from_model(config.feedback_width)
+    robot = config.description
+    arm = ArmKinematics(robot=robot)
+    rig = vision.peripheral_rig_from_model(width, robot=robot)
+    fine_rig = vision.peripheral_rig_from_model(config.feedback_width, robot=robot)
     targets, _ = reaching.visible_targets(arm, rig, config.targets, np.random.default_rng(config.seed))
     tests: dict[str, dict] = {}
     paths: dict[str, list] = {}

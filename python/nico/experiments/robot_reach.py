@@ -9,17 +9,18 @@ import numpy as np
 from nico.body.kinematics import ArmKinematics
 from nico.core import vision
 from nico.core.learning import Rbfn
+from nico.core.robot_description import NICO, RobotDescription
 from nico.experiments.sweeps import run_tasks
 from nico.skills.babbling import BabbleConfig, ready_robot
 from nico.skills.reaching import itga_protocols as reaching
 from nico.skills.robot_reacher import RobotReachConfig, RobotReacher, target_positions
 
 
-def targets(count: int, seed: int) -> np.ndarray:
-    """World positions [m] of ``count`` reachable targets whose centres lie 30 px inside both 320×240 images
-    (so the ball is seen whole)."""
-    arm = ArmKinematics()
-    rig = vision.peripheral_rig_from_model(320)
+def targets(count: int, seed: int, robot: RobotDescription = NICO) -> np.ndarray:
+    """World positions [m] of ``count`` targets ``robot`` can reach whose centres lie 30 px inside both
+    320×240 images (so the ball is seen whole)."""
+    arm = ArmKinematics(robot=robot)
+    rig = vision.peripheral_rig_from_model(320, robot=robot)
     _, postures = reaching.visible_targets(
         arm, rig, count, np.random.default_rng(seed), border_margin_px=30.0
     )

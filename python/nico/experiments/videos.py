@@ -95,7 +95,7 @@ def reaching(videos: Videos, babbling: BabbleConfig, net: Rbfn, config: RobotRea
     if not videos.enabled:
         return
     robot = ready_robot(babbling)
-    target = robot_reach.targets(1, seed)
+    target = robot_reach.targets(1, seed, robot.description)
     shown = dataclasses.replace(config, remove_seen_target=False)  # the clip shows the target all along
     for name, feedback in (("blind_reach", False), ("feedback_reach", True)):
         reacher = RobotReacher(robot, net, dataclasses.replace(shown, feedback=feedback))

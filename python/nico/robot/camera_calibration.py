@@ -1,11 +1,11 @@
 """Camera calibration from rendered chessboards: OpenCV's calibrateCamera and stereoCalibrate
 on images the simulator renders through its distorting lens, checked against the simulator's true lens.
 
-The board is the mocap body ``chessboard`` of ``models/nico/scene_calibration.xml``: 9 x 7 squares of
-18 mm (8 x 6 inner corners) with a white border; its front face is the body's local z = 0 plane, facing
-+z. Poses are drawn in the camera's frame (OpenCV: x right, y down, z forward) and placed in the world
-through ``CameraRenderer.camera_to_world``. Object points are in mm, so the stereo translation is in mm,
-as ``nico.core.vision.StereoRig`` expects (X_right = R X_left + t).
+The board is the mocap body ``chessboard`` of ``models/props/chessboard.xml``, which every robot's
+calibration scene includes: 9 x 7 squares of 18 mm (8 x 6 inner corners) with a white border; its front face
+is the body's local z = 0 plane, facing +z. Poses are drawn in the camera's frame (OpenCV: x right, y down,
+z forward) and placed in the world through ``CameraRenderer.camera_to_world``. Object points are in mm, so the
+stereo translation is in mm, as ``nico.core.vision.StereoRig`` expects (X_right = R X_left + t).
 """
 
 from __future__ import annotations
@@ -19,10 +19,9 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from nico.body.kinematics import PERIPHERAL_CAMERAS
-from nico.core import vision
+from nico.core import robot_description, vision
 from nico.core.geometry import axis_angle_matrix, matrix_quaternion
-from nico.core.paths import scene_path
+from nico.core.robot_description import RobotDescription
 
 BOARD_BODY = "chessboard"
 #: Inner corners of the board (columns along the board's local x, rows along its local -y).
@@ -46,10 +45,19 @@ class CalibrationConfig:
     max_roll_deg: float = 20.0
     margin_px: float = 8.0  # the whole board (with its border) at least this far inside the image
     seed: int = 0
-    scene: str = "calibration"
-    cameras: tuple[str, ...] = PERIPHERAL_CAMERAS
+    robot: str = ""  #: the robot's description (robot.toml); "" = Nico's
+    scene: str = "calibration"  #: the robot's scene role
+    cameras: tuple[str, ...] = ()  #: its stereo pair, left first; () = the robot's cameras.left and .right
     true_k1: dict[str, float] = field(default_factory=dict)  # lens to set in the simulator (default lens)
     true_k2: dict[str, float] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if not self.cameras:
+            self.cameras = (self.description.left_camera, self.description.right_camera)
+
+    @property
+    def description(self) -> RobotDescription:
+        return robot_description.load(self.robot)
 
 
 def board_object_points() -> np.ndarray:
@@ -72,11 +80,13 @@ def board_outline_points() -> np.ndarray:
 _FACING = np.diag([1.0, -1.0, -1.0])
 
 
-def random_board_pose(rng: np.random.Generator, config: CalibrationConfig) -> tuple[np.ndarray, np.ndarray]:
-    """A random board pose (R, t [mm]) in a camera's frame: board point p -> R p + t."""
+def random_board_pose(
+    rng: np.random.Generator, config: CalibrationConfig, k: vision.CameraModel
+) -> tuple[np.ndarray, np.ndarray]:
+    """A random board pose (R, t [mm]) in the frame of a camera whose nominal intrinsics are ``k``: board
+    point p -> R p + t."""
     distance = rng.uniform(*config.distance_mm)
     # Direction of the board centre: half the views anywhere on the image, half near its corners.
-    k = vision.CameraModel.nico_peripheral(config.width, config.height)
     if rng.uniform() < 0.5:  # anywhere
         fu, fv = rng.uniform(-0.1, 1.1), rng.uniform(-0.1, 1.1)
     else:  # toward an image corner, where the distortion is strongest
@@ -95,20 +105,24 @@ def random_board_pose(rng: np.random.Generator, config: CalibrationConfig) -> tu
 
 
 class BoardScene:
-    """The calibration scene: a World with Nico at home (arms down), its renderer and the mocap board."""
+    """The calibration scene: a World with the robot at its power-on posture (its camera_calibration posture:
+    the arms out of view), its renderer, the mocap board and the cameras' nominal intrinsics (the model's)."""
 
     def __init__(self, config: CalibrationConfig):
         from nico._core import sim
 
         self.config = config
         # The Simulator owns the World and its mocap Scene control; it is never ticked here.
-        self.simulator = sim.Simulator(str(scene_path(config.scene)))
+        self.simulator = sim.Simulator(config.description.scene(config.scene))
+        self.nominal = vision.peripheral_rig_from_model(
+            config.width, config.height, robot=config.description
+        ).left
         self.world = self.simulator.world
-        self.world.reset_to_keyframe("home")
+        robot = self.simulator.robot
+        self.world.reset_to_keyframe(robot.power_on_keyframe)
         q = self.world.joint_positions.copy()
-        for side in ("left", "right"):
-            for joint in ("shoulder_pitch", "elbow_pitch"):
-                q[self.world.joint_index(f"{side}_{joint}")] = 0.0
+        for joint, position in robot.camera_calibration_posture.items():  # the arms out of view
+            q[self.world.joint_index(joint)] = position
         self.world.joint_positions = q
         self.world.forward_kinematics()
         self.scene = self.simulator.scene
@@ -199,7 +213,7 @@ def _sample_views(
     while len(views["images"]) < count:
         if rejected > 50 * count:
             raise RuntimeError(f"only {len(views['images'])} of {count} board views found for {cameras}")
-        r, t = random_board_pose(rng, board.config)
+        r, t = random_board_pose(rng, board.config, board.nominal)
         in_cams = {c: board.board_in(c, ref, r, t) for c in cameras}
         if not all(board.fits(c, *in_cams[c]) for c in cameras):
             rejected += 1

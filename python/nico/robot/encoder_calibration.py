@@ -11,12 +11,17 @@ from pathlib import Path
 import numpy as np
 
 from nico._core import drivers, sim
-from nico.core.paths import models_dir, scene_path
+from nico.core.robot_description import NICO, RobotDescription
 
 
-def joint_table(path: str | Path | None = None) -> drivers.JointTable:
-    """The joint table, models/nico/joints.csv unless `path` says otherwise."""
-    return drivers.JointTable.load_csv(str(path or models_dir() / "nico" / "joints.csv"))
+def joint_table(path: str | Path | None = None, robot: RobotDescription = NICO) -> drivers.JointTable:
+    """The joint table `path`, else the robot's (its description's joint_table; Nico's by default)."""
+    return drivers.JointTable.load_csv(str(path or robot.joint_table))
+
+
+def safe_plan(table: drivers.JointTable, robot: RobotDescription = NICO) -> drivers.CalibrationPlan:
+    """The robot's safe calibration order (its description's encoder_calibration) for `table`'s joints."""
+    return drivers.CalibrationPlan.from_description(robot, table)
 
 
 def calibration_options(**overrides) -> drivers.CalibrationOptions:
@@ -29,15 +34,18 @@ def calibration_options(**overrides) -> drivers.CalibrationOptions:
     return options
 
 
-def simulator(scene: str = "reach", seed: int = 0, **overrides) -> sim.Simulator:
-    """A freshly powered-on simulated robot; `overrides` set SimOptions fields (e.g. keyframe)."""
+def simulator(
+    scene: str = "reach", seed: int = 0, robot: RobotDescription = NICO, **overrides
+) -> sim.Simulator:
+    """A freshly powered-on simulated robot in one of `robot`'s scenes (a role: reach, calibration, ...);
+    `overrides` set SimOptions fields (e.g. keyframe)."""
     options = sim.SimOptions()
     options.seed = seed
     for name, value in overrides.items():
         if not hasattr(options, name):
             raise AttributeError(f"SimOptions has no field '{name}'")
         setattr(options, name, value)
-    return sim.Simulator(str(scene_path(scene)), options)
+    return sim.Simulator(robot.scene(scene), options)
 
 
 def calibrate(
@@ -46,11 +54,13 @@ def calibrate(
     options: drivers.CalibrationOptions | None = None,
     plan: drivers.CalibrationPlan | None = None,
     progress: Callable[[drivers.CalibrationProgress], None] | None = None,
+    robot: RobotDescription = NICO,
 ) -> drivers.CalibrationResult:
-    """The C++ calibration on any MotorDriver (raises a drivers.CalibrationError subclass, motors stopped)."""
-    return drivers.calibrate(
-        driver, table or joint_table(), plan, options or drivers.CalibrationOptions(), progress
-    )
+    """The C++ calibration on any MotorDriver (raises a drivers.CalibrationError subclass, motors stopped), in
+    `plan`'s order (default: the robot's ``safe_plan``)."""
+    table = table or joint_table(robot=robot)
+    plan = plan or safe_plan(table, robot)
+    return drivers.calibrate(driver, table, plan, options or drivers.CalibrationOptions(), progress)
 
 
 def joint_rows(result: drivers.CalibrationResult, table: drivers.JointTable) -> dict[str, dict]:

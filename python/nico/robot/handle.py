@@ -9,6 +9,7 @@ from collections.abc import Callable, Mapping, Sequence
 import numpy as np
 
 from nico._core import drivers, runtime
+from nico.core.robot_description import NICO, RobotDescription
 from nico.robot import encoder_calibration as calib
 
 
@@ -22,30 +23,47 @@ class Robot:
         driver: drivers.MotorDriver,
         table: drivers.JointTable | None = None,
         joints: drivers.CalibratedJoints | None = None,
+        description: RobotDescription = NICO,
     ):
         self.driver = driver
-        self.table = table or calib.joint_table()
+        #: What the robot is: its joints' roles, cameras, scenes and calibration order (robot.toml).
+        self.description = description
+        self.table = table or calib.joint_table(robot=description)
         self.calibration = joints
         self.sim = None  # the Simulator, for simulated robots (scene control and ground truth)
         #: Called after every tick (e.g. nico.robot.video.Clip recording a frame); they only observe.
         self.tick_hooks: list[Callable[[], None]] = []
 
     @classmethod
-    def simulated(cls, scene: str = "reach", seed: int = 0, real_time: bool = False, **sim_options) -> Robot:
-        """An in-process simulated robot; lock-step unless `real_time` (ticks paced by the wall clock)."""
-        simulated = calib.simulator(scene, seed, **sim_options)
+    def simulated(
+        cls,
+        scene: str = "reach",
+        seed: int = 0,
+        real_time: bool = False,
+        description: RobotDescription = NICO,
+        **sim_options,
+    ) -> Robot:
+        """An in-process simulated robot in one of its description's scenes (a role); lock-step unless
+        `real_time` (ticks paced by the wall clock)."""
+        simulated = calib.simulator(scene, seed, description, **sim_options)
         driver = runtime.PacedDriver(simulated.motors) if real_time else simulated.motors
-        robot = cls(driver)
+        robot = cls(driver, description=description)
         robot.sim = simulated
         return robot
 
     @classmethod
-    def over_lcm(cls, url: str = "", connect_timeout: float = 5.0, tick_timeout: float = 1.0) -> Robot:
-        """The robot at `url` (nico-sim, or a real robot's daemon speaking nico_lcm)."""
+    def over_lcm(
+        cls,
+        url: str = "",
+        connect_timeout: float = 5.0,
+        tick_timeout: float = 1.0,
+        description: RobotDescription = NICO,
+    ) -> Robot:
+        """The robot at `url` (nico-sim, or a real robot's daemon speaking nico_lcm) that `description` is."""
         options = runtime.LcmMotorDriverOptions()
         options.connect_timeout = connect_timeout
         options.tick_timeout = tick_timeout
-        return cls(runtime.LcmMotorDriver(url, options))
+        return cls(runtime.LcmMotorDriver(url, options), description=description)
 
     @property
     def joint_names(self) -> list[str]:
@@ -57,7 +75,7 @@ class Robot:
 
     def calibrate(self, options=None, plan=None, progress=None) -> drivers.CalibrationResult:
         """Limiter calibration (C++); over LCM the references are also published to the robot."""
-        result = calib.calibrate(self.driver, self.table, options, plan, progress)
+        result = calib.calibrate(self.driver, self.table, options, plan, progress, self.description)
         self.calibration = result.joints
         if isinstance(self.driver, runtime.LcmMotorDriver):
             self.driver.publish_calibration(result.joints)

@@ -1,5 +1,5 @@
 """Short MP4 clips (H.264, 10 fps) of a simulated robot, one frame per 10 Hz tick, from the scene's
-third-person ``observer`` camera (models/nico/scene_*.xml), rendered offscreen by nico's CameraRenderer.
+third-person camera (the robot description's cameras.observer), rendered offscreen by nico's CameraRenderer.
 A clip only observes: it renders the world as it is after each tick and changes nothing in the simulation."""
 
 from __future__ import annotations
@@ -14,15 +14,14 @@ import numpy as np
 from nico._core import sim
 from nico.robot.handle import Robot
 
-#: The scenes' third-person camera.
-OBSERVER = "observer"
 FPS = 10  #: one frame per control tick
 WIDTH, HEIGHT = 320, 240  #: a panel of a clip (a resolution the renderer supports)
 
 
 def still(robot: Robot, path: Path, width: int = 640, height: int = 480) -> Path:
     """A PNG of the robot in its scene now, from the observer camera."""
-    image = sim.CameraRenderer(robot.sim.world).render(OBSERVER, width, height, distorted=False)
+    camera = robot.description.observer_camera
+    image = sim.CameraRenderer(robot.sim.world).render(camera, width, height, distorted=False)
     cv2.imwrite(str(path), cv2.cvtColor(image, cv2.COLOR_RGB2BGR))
     return path
 
@@ -78,7 +77,7 @@ class Clip:
         if self.frames >= self.max_frames:
             self._detach()
             return
-        view = self.renderer.render(OBSERVER, WIDTH, HEIGHT, distorted=False)
+        view = self.renderer.render(self.robot.description.observer_camera, WIDTH, HEIGHT, distorted=False)
         if self.caption:
             label(view, self.caption())
         frame = np.hstack([self.panel(), view]) if self.panel else view

@@ -23,15 +23,13 @@ import numpy as np
 from nico._core import GyroIntegrator, sim
 from nico.body.kinematics import (
     ARM_JOINTS,
-    HAND_SITE,
     NECK_JOINTS,
-    PERIPHERAL_CAMERAS,
     eye_from_world,
     to_eye_mm,
 )
-from nico.core import vision
+from nico.core import robot_description, vision
 from nico.core.geometry import rotation_matrices, rotation_vector
-from nico.core.paths import scene_path
+from nico.core.robot_description import RobotDescription
 from nico.robot.handle import Robot
 from nico.skills.neck_gyro import eye_in_imu
 
@@ -54,10 +52,11 @@ class BabbleConfig:
     #: Neck postures are uniform in a window this share of each neck joint's range wide, centred on the start
     #: posture (0.1: ±5 % of the range).
     neck_range: float = 0.1
-    scene: str = "reach"
-    #: Posture babbling starts from (after calibrating at power-on's "home"): the head looks at the arm's
-    #: workspace, the left arm hangs out of view.
-    keyframe: str = "babble"
+    robot: str = ""  #: the robot's description (robot.toml); "" = Nico's
+    scene: str = "reach"  #: the robot's scene role
+    #: Posture babbling starts from (after calibrating at power-on): the head looks at the arm's workspace;
+    #: "" = the robot's postures.babble.
+    keyframe: str = ""
     max_attempts: int = 0  #: postures tried before giving up (0: 20 per sample)
     settle_ticks: int = 40  #: ticks a move may take before θ is read anyway
     settle_deg: float = 0.05  #: the move is over when no joint changes by more than this in one tick
@@ -73,6 +72,14 @@ class BabbleConfig:
     def height(self) -> int:
         return vision.height_of(self.width)
 
+    @property
+    def description(self) -> RobotDescription:
+        return robot_description.load(self.robot)
+
+    @property
+    def start_keyframe(self) -> str:
+        return self.keyframe or self.description.babble_keyframe
+
     def validate(self) -> None:
         if self.samples < 1:
             raise ValueError(f"samples must be >= 1, got {self.samples}")
@@ -86,10 +93,10 @@ class BabbleConfig:
 
 @dataclasses.dataclass
 class BabbleDataset:
-    theta_deg: np.ndarray  #: (N, 6) arm joints in ARM_JOINTS order [deg], from the encoders
+    theta_deg: np.ndarray  #: (N, d) arm joints in config["arm_joints"] order [deg], from the encoders
     x_mm: np.ndarray  #: (N, 3) perceived ball centre, current eye frame [mm]
     head_rotation: np.ndarray  #: (N, 3) head rotation since the start from the gyro, rotation vector [rad]
-    neck_deg: np.ndarray  #: (N, 4) neck joints in NECK_JOINTS order [deg], from the encoders
+    neck_deg: np.ndarray  #: (N, k) its neck joints in config["neck_joints"] order [deg], from the encoders
     truth_mm: np.ndarray  #: (N, 3) true ball centre, current eye frame [mm] (evaluation only)
     truth_start_frame_mm: np.ndarray  #: (N, 3) true ball centre, the start eye frame [mm] (evaluation only)
     true_head_rotation: np.ndarray  #: (N, 3) true eye-frame rotation since the start [rad] (evaluation only)
@@ -162,7 +169,11 @@ class BabbleDataset:
         if not isinstance(meta.get("config"), dict) or not isinstance(meta.get("stats"), dict):
             raise DatasetError(f"{path}: its metadata lacks the config or the stats")
         n = len(arrays["theta_deg"]) if arrays["theta_deg"].ndim == 2 else -1
-        widths = {"theta_deg": len(ARM_JOINTS), "neck_deg": len(NECK_JOINTS)}
+        config = meta["config"]
+        widths = {
+            "theta_deg": len(config.get("arm_joints", ARM_JOINTS)),
+            "neck_deg": len(config.get("neck_joints", NECK_JOINTS)),
+        }
         for name, array in arrays.items():
             shaped = array.dtype.kind == "f" and array.shape == (n, widths.get(name, 3))
             if not shaped or not np.all(np.isfinite(array)):
@@ -179,16 +190,17 @@ class Babbler:
         self.config = config
         self.rng = np.random.default_rng(config.seed)
         self.robot = ready_robot(config, robot)
+        self.body = self.robot.description
         self.world = self.robot.sim.world
-        self.rig = vision.robot_rig(config.width, config.camera_yaml)
+        self.rig = vision.robot_rig(config.width, config.camera_yaml, self.body)
         self.renderer = sim.CameraRenderer(self.world) if config.perception == "rendered" else None
         self.pipeline = (
             vision.ball_pipeline(self.rig, min_area_fraction=config.min_area_fraction)
             if self.renderer
             else None
         )
-        self.start_eye_from_world = eye_from_world(self.world)
-        self.start_neck = self._measured(NECK_JOINTS)
+        self.start_eye_from_world = eye_from_world(self.world, self.body.left_camera)
+        self.start_neck = self._measured(self.body.neck_joints)
         self.gyro = GyroIntegrator(self.robot.sim.gyro.read().utime)
         self.eye_in_imu = eye_in_imu(self.robot)
         self.ranges = {j.name: (j.range_min, j.range_max) for j in self.world.joints}
@@ -198,9 +210,9 @@ class Babbler:
         return np.array([q[self.robot.driver.joint_index(n)] for n in joints])
 
     def _random_posture(self) -> dict[str, float]:
-        posture = {n: self.rng.uniform(*self.ranges[n]) for n in ARM_JOINTS}
+        posture = {n: self.rng.uniform(*self.ranges[n]) for n in self.body.arm_joints}
         if self.config.neck:
-            for name, start in zip(NECK_JOINTS, self.start_neck, strict=True):
+            for name, start in zip(self.body.neck_joints, self.start_neck, strict=True):
                 low, high = self.ranges[name]
                 half = 0.5 * self.config.neck_range * (high - low)
                 posture[name] = float(np.clip(self.rng.uniform(start - half, start + half), low, high))
@@ -208,9 +220,9 @@ class Babbler:
 
     def _move(self, posture: dict[str, float]) -> None:
         """Command the posture; tick until the encoders settle, integrating the gyro while the neck moves."""
-        arm = {n: posture[n] for n in ARM_JOINTS}
+        arm = {n: posture[n] for n in self.body.arm_joints}
         self.robot.command_positions(arm)
-        neck = {n: posture[n] for n in NECK_JOINTS if n in posture}
+        neck = {n: posture[n] for n in self.body.neck_joints if n in posture}
         if neck:
             self.robot.command_positions(neck, max_velocity=self.config.neck_speed)
 
@@ -228,7 +240,7 @@ class Babbler:
         if not self._may_be_seen(truth_mm):
             return None
         w, h = self.config.width, self.config.height
-        left, right = (self.renderer.render(c, w, h) for c in PERIPHERAL_CAMERAS)
+        left, right = (self.renderer.render(c, w, h) for c in (self.body.left_camera, self.body.right_camera))
         o = self.pipeline.locate(left, right, "hand_ball")
         return np.asarray(o.position_mm) if o.visible else None
 
@@ -254,19 +266,19 @@ class Babbler:
             if attempts == max_attempts:
                 raise RuntimeError(
                     f"babbling kept only {len(rows['theta'])} of {c.samples} samples in {attempts} postures: "
-                    f"the ball is rarely seen by both cameras from keyframe '{c.keyframe}'"
+                    f"the ball is rarely seen by both cameras from keyframe '{c.start_keyframe}'"
                 )
             attempts += 1
             self._move(self._random_posture())
-            eye_from_world_ = eye_from_world(self.world)
-            ball = self.robot.sim.truth.site_position(HAND_SITE)
+            eye_from_world_ = eye_from_world(self.world, self.body.left_camera)
+            ball = self.robot.sim.truth.hand()
             truth = to_eye_mm(eye_from_world_, ball)
             x = self._perceive(truth)
             if x is not None:
-                rows["theta"].append(np.degrees(self._measured(ARM_JOINTS)))
+                rows["theta"].append(np.degrees(self._measured(self.body.arm_joints)))
                 rows["x"].append(x)
                 rows["rot"].append(rotation_vector(self.eye_in_imu.T @ self.gyro.rotation @ self.eye_in_imu))
-                rows["neck"].append(np.degrees(self._measured(NECK_JOINTS)))
+                rows["neck"].append(np.degrees(self._measured(self.body.neck_joints)))
                 rows["truth"].append(truth)
                 rows["truth0"].append(to_eye_mm(self.start_eye_from_world, ball))
                 rows["rot_true"].append(
@@ -288,8 +300,8 @@ class Babbler:
             config={
                 **dataclasses.asdict(c),
                 "height": c.height,
-                "arm_joints": ARM_JOINTS,
-                "neck_joints": NECK_JOINTS,
+                "arm_joints": list(self.body.arm_joints),
+                "neck_joints": list(self.body.neck_joints),
             },
             stats={
                 "attempts": attempts,
@@ -310,9 +322,9 @@ def rotation_error_deg(rotation: np.ndarray, truth: np.ndarray) -> np.ndarray:
 
 
 def simulated_robot(config: BabbleConfig) -> Robot:
-    """A freshly powered-on simulated robot at the home posture (not yet calibrated)."""
+    """A freshly powered-on simulated robot at its power-on posture (not yet calibrated)."""
     return Robot.simulated(
-        config.scene, seed=config.seed, keyframe="home", gyro=_gyro_options(config.ideal_gyro)
+        config.scene, seed=config.seed, description=config.description, gyro=_gyro_options(config.ideal_gyro)
     )
 
 
@@ -329,8 +341,8 @@ def ready_robot(config: BabbleConfig, robot: Robot | None = None) -> Robot:
         raise ValueError("babbling needs a simulated robot (its cameras are rendered)")
     if not robot.calibrated:
         robot.calibrate()
-    model = sim.World(str(scene_path(config.scene)))
-    model.reset_to_keyframe(config.keyframe)
+    model = sim.World(robot.description.scene(config.scene))
+    model.reset_to_keyframe(config.start_keyframe)
     robot.command_positions(dict(zip(model.joint_names, model.joint_positions, strict=True)))
     settle(robot, config)
     return robot

@@ -8,17 +8,16 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from nico.body.kinematics import NECK_JOINTS, eye_from_world
+from nico._core import sim
+from nico.body.kinematics import NECK_JOINTS
 from nico.core import control
-from nico.core.geometry import quaternion_matrix
 from nico.robot.handle import Robot
 
 
 def eye_in_imu(robot: Robot) -> np.ndarray:
     """The eye frame's axes in the head gyro's frame (v_gyro = E v_eye). Fixed while the eyes are parallel and
     still in the head — hardware geometry, read once from the simulated head."""
-    world_from_imu = quaternion_matrix(robot.sim.truth.body_pose("head").quaternion)
-    return world_from_imu.T @ eye_from_world(robot.sim.world)[:3, :3].T / 1000.0
+    return np.asarray(sim.eye_in_imu(robot.sim.world, robot.sim.robot))
 
 
 class NeckGyro:

@@ -19,10 +19,6 @@ import numpy as np
 
 from nico._core import sim
 from nico.body.kinematics import (
-    ARM_JOINTS,
-    HAND_SITE,
-    PERIPHERAL_CAMERAS,
-    SHOULDER_SITE,
     ArmKinematics,
     eye_from_world,
     to_eye_mm,
@@ -36,8 +32,6 @@ from nico.skills.pointing import plan as pointing
 
 #: Where a seen target ball is put out of every camera's view: under the floor [m, world].
 TARGET_AWAY_M = np.array([0.0, 0.0, -1.0])
-#: The right arm hanging by the body, out of the cameras' view (as the babble keyframe holds the left) [rad].
-REST_POSTURE_RAD = np.array([0.1, 0.0, 0.3, 0.0, 0.0, 0.0])
 
 
 @dataclasses.dataclass
@@ -78,16 +72,19 @@ class RobotReacher:
             raise ValueError("RobotReacher needs a calibrated simulated robot")
         self.robot, self.net = robot, net
         self.config = config or RobotReachConfig()
+        self.body = robot.description
         self.renderer = sim.CameraRenderer(robot.sim.world)
-        self.index = [robot.driver.joint_index(n) for n in ARM_JOINTS]
+        self.index = [robot.driver.joint_index(n) for n in self.body.arm_joints]
         ranges = {j.name: (j.range_min, j.range_max) for j in robot.sim.world.joints}
-        self.limits = np.degrees([ranges[n] for n in ARM_JOINTS])
+        self.limits = np.degrees([ranges[n] for n in self.body.arm_joints])
         self.shoulder = pointing.shoulder_estimate(net)  # where f~ places the shoulder: pointing's aim
-        self.gyro = NeckGyro(robot)
+        self.gyro = NeckGyro(robot, tuple(self.body.neck_joints))
         self.eye_in_imu = eye_in_imu(robot)
         self.neck_reference_deg = self.gyro.neck_deg()  # the head now (babble posture): the model's frame
         self.pipelines = {
-            w: vision.ball_pipeline(vision.robot_rig(w, self.config.camera_yaml), min_area_fraction=0.7)
+            w: vision.ball_pipeline(
+                vision.robot_rig(w, self.config.camera_yaml, self.body), min_area_fraction=0.7
+            )
             for w in (self.config.coarse_width, self.config.fine_width)
         }
 
@@ -98,12 +95,13 @@ class RobotReacher:
         return np.degrees(self.robot.joint_positions()[self.index])
 
     def perceive(self, obj: str, width: int) -> np.ndarray | None:
-        left, right = (self.renderer.render(c, width, vision.height_of(width)) for c in PERIPHERAL_CAMERAS)
+        cameras = (self.body.left_camera, self.body.right_camera)
+        left, right = (self.renderer.render(c, width, vision.height_of(width)) for c in cameras)
         o = self.pipelines[width].locate(left, right, obj)
         return np.asarray(o.position_mm) if o.visible else None
 
     def _move_to(self, posture_rad: np.ndarray, ticks: int = 15) -> None:
-        self.robot.command_positions(dict(zip(ARM_JOINTS, posture_rad, strict=True)))
+        self.robot.command_positions(dict(zip(self.body.arm_joints, posture_rad, strict=True)))
         for _ in range(ticks):
             self.robot.tick()
             self.gyro.sample()
@@ -160,7 +158,7 @@ class RobotReacher:
         self.gyro.restart()
         if neck_turn_deg:
             self._turn_head(neck_turn_deg)
-        self._move_to(REST_POSTURE_RAD)
+        self._move_to(np.asarray(self.body.arm_rest))
         coarse = self.perceive("target_ball", self.config.coarse_width)
         if coarse is None:
             return None
@@ -173,7 +171,7 @@ class RobotReacher:
     def _settled_truth(self):
         for _ in range(5):  # let the servos settle before scoring
             self.robot.tick()
-        return eye_from_world(self.robot.sim.world), self.robot.sim.truth
+        return eye_from_world(self.robot.sim.world, self.body.left_camera), self.robot.sim.truth
 
     def _tick(
         self, controller: control.ReachController, hand: np.ndarray | None, theta: np.ndarray | None = None
@@ -181,7 +179,8 @@ class RobotReacher:
         """One control tick from ``theta`` (the encoders' θ unless given), the motors following."""
         tick = controller.tick(self.theta_deg() if theta is None else theta, hand)
         if tick.moved:
-            self.robot.command_positions(dict(zip(ARM_JOINTS, np.radians(tick.command), strict=True)))
+            command = dict(zip(self.body.arm_joints, np.radians(tick.command), strict=True))
+            self.robot.command_positions(command)
         self.robot.tick()
         controller.take_imu(*self.gyro.sample())
         return tick
@@ -221,9 +220,7 @@ class RobotReacher:
             if tick.state != control.ReachState.REACHING:
                 break
         frame, truth = self._settled_truth()
-        error = np.linalg.norm(
-            to_eye_mm(frame, truth.site_position(HAND_SITE)) - to_eye_mm(frame, target_world_m)
-        )
+        error = np.linalg.norm(to_eye_mm(frame, truth.hand()) - to_eye_mm(frame, target_world_m))
         return {
             "seen": True,
             "error_mm": float(error),
@@ -260,7 +257,7 @@ class RobotReacher:
             theta = tick.command
         _, truth = self._settled_truth()
         angle = control.pointing_angle(
-            truth.site_position(SHOULDER_SITE), truth.site_position(HAND_SITE), target_world_m
+            truth.site_position(self.body.shoulder_site), truth.hand(), target_world_m
         )
         return {"seen": True, "angle_deg": float(angle), "ticks": tick.steps, "state": tick.state.name}
 
@@ -311,7 +308,7 @@ def target_positions(arm: ArmKinematics, postures_deg: np.ndarray) -> np.ndarray
     out = []
     for theta in postures_deg:
         arm(theta)
-        out.append(np.asarray(arm.world.site_position(HAND_SITE)))
+        out.append(np.asarray(arm.world.site_position(arm.robot.hand_site)))
     return np.array(out)
 
 

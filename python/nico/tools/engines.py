@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from nico._core import sim as core_sim
+from nico.core.robot_description import NICO
 
 CONTROL_PERIOD_S = 0.1  # random controls are held for one 10 Hz tick
 
@@ -71,8 +72,8 @@ def random_control_sequence(ctrl_range: np.ndarray, seconds: float, rng: np.rand
 
 
 def run_controls_core(world: core_sim.World, controls: np.ndarray) -> int:
-    """Steps the C++ engine through `controls` from the home keyframe; returns its warning count."""
-    world.reset_to_keyframe("home")
+    """Steps the C++ engine through `controls` from Nico's power-on keyframe; returns its warning count."""
+    world.reset_to_keyframe(NICO.power_on_keyframe)
     for ctrl in controls:
         world.set_controls(ctrl)
         world.step(CONTROL_PERIOD_S)
@@ -80,10 +81,11 @@ def run_controls_core(world: core_sim.World, controls: np.ndarray) -> int:
 
 
 def run_controls_pypi(model, data, controls: np.ndarray) -> int:
-    """Steps the PyPI engine through `controls` from the home keyframe; returns its warning count."""
+    """Steps the PyPI engine through `controls` from Nico's power-on keyframe; returns its warning count."""
     import mujoco
 
-    mujoco.mj_resetDataKeyframe(model, data, mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, "home"))
+    key = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_KEY, NICO.power_on_keyframe)
+    mujoco.mj_resetDataKeyframe(model, data, key)
     steps_per_tick = int(round(CONTROL_PERIOD_S / model.opt.timestep))
     for ctrl in controls:
         data.ctrl[:] = ctrl

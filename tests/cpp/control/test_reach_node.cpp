@@ -3,7 +3,6 @@
 /// samples with the neck's motion turn targets into the model's frame.
 
 #include <gtest/gtest.h>
-#include <mujoco/mujoco.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
@@ -21,7 +20,6 @@
 #include "nico/runtime/channels.hpp"
 #include "nico/runtime/clock.hpp"
 #include "nico/runtime/message_codec.hpp"
-#include "nico/sim/world.hpp"
 #include "nico/vision/synthetic.hpp"
 #include "reach_node.hpp"
 
@@ -392,20 +390,6 @@ TEST(ReachNode, StaleNanAndEarlyGyroSamplesAreCountedAndIgnored) {
     EXPECT_TRUE(std::isfinite(q) && q >= Arm::limits().lower(j) && q <= Arm::limits().upper(j)) << q;
   }
   EXPECT_NE(r.node.last_error().find("not finite"), std::string::npos) << r.node.last_error();
-}
-
-TEST(ReachNode, TheDefaultEyeInImuIsNicosAtTheBabblePosture) {
-  sim::World world(std::string(NICO_SOURCE_DIR) + "/models/nico/scene_reach.xml");
-  world.reset_to_keyframe("babble");
-  world.forward_kinematics();
-  const int site = mj_name2id(world.mj_model(), mjOBJ_SITE, "head_imu");
-  ASSERT_GE(site, 0);
-  const Eigen::Matrix3d world_from_imu =
-      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(world.mj_data()->site_xmat + 9 * site);
-  const Eigen::Matrix3d world_from_eye = world.camera_pose("left_eye_peripheral").rotation();
-  EXPECT_TRUE(default_eye_in_imu().isApprox(world_from_imu.transpose() * world_from_eye, 1e-9))
-      << default_eye_in_imu() << "\n\n"
-      << world_from_imu.transpose() * world_from_eye;
 }
 
 }  // namespace

@@ -153,7 +153,8 @@ TEST(CalibrationPlan, RejectsUnknownAndRepeatedJoints) {
 
 TEST(CalibrationPlan, NicoPlanCoversEveryJointOnce) {
   const auto table = JointTable::load_csv(std::string(NICO_SOURCE_DIR) + "/models/nico/joints.csv");
-  const auto plan = nico_calibration_plan(table);
+  const auto plan = CalibrationPlan::from_description(
+      nico::body::RobotDescription::load(std::string(NICO_SOURCE_DIR) + "/models/nico/robot.toml"), table);
   EXPECT_NO_THROW(plan.validate(table));
   EXPECT_EQ(plan.joints().size(), table.joints().size());
   EXPECT_EQ(plan.stages.front().front(), "shoulder_shrug");

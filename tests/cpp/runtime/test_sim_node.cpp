@@ -23,6 +23,11 @@ namespace {
 
 const std::string kScene = std::string(NICO_SOURCE_DIR) + "/models/nico/scene_reach.xml";
 const std::string kJoints = std::string(NICO_SOURCE_DIR) + "/models/nico/joints.csv";
+/// Nico's safe calibration order (models/nico/robot.toml) for the joints of `table`.
+drivers::CalibrationPlan nico_plan(const drivers::JointTable& table) {
+  return drivers::CalibrationPlan::from_description(
+      body::RobotDescription::load(std::string(NICO_SOURCE_DIR) + "/models/nico/robot.toml"), table);
+}
 
 /// Lock-step over LCM in one thread: each tick delivers pending commands to the node, steps the
 /// node's simulator one tick (which publishes the state), then lets the LCM driver read it.
@@ -77,14 +82,14 @@ sim::SimOptions seeded(uint64_t seed) {
 TEST(SimNode, CalibrationOverLcmMatchesInProcess) {
   const auto table = drivers::JointTable::load_csv(kJoints);
   sim::Simulator local(kScene, seeded(5));
-  const auto expected = drivers::calibrate(local.motors(), table);
+  const auto expected = drivers::calibrate(local.motors(), table, nico_plan(table));
 
   sim::Simulator remote(kScene, seeded(5));
   runtime::LcmBus bus("memq://");
   apps::SimNode node(remote, bus);
   SteppedLcmDriver driver(bus, node);
   EXPECT_EQ(driver.num_joints(), 21);
-  const auto result = drivers::calibrate(driver, table);
+  const auto result = drivers::calibrate(driver, table, nico_plan(table));
   for (const auto& joint : expected.joints.joints())
     EXPECT_EQ(result.joints.at(joint.name).reference_counts, joint.reference_counts) << joint.name;
   EXPECT_EQ(node.counters().rejected(), 0) << node.last_error();
@@ -140,7 +145,7 @@ TEST(SimNode, ObeysJointAndSceneCommandsOnceCalibrated) {
   const auto table = drivers::JointTable::load_csv(kJoints);
   runtime::LcmBus bus("memq://");
   apps::SimNode node(s, bus);
-  node.set_calibration(drivers::calibrate(s.motors(), table).joints);
+  node.set_calibration(drivers::calibrate(s.motors(), table, nico_plan(table)).joints);
   nico_lcm::joint_command_t joint;
   joint.utime = runtime::now_utime();
   joint.num_joints = 1;
@@ -184,7 +189,8 @@ TEST(SimNode, RatesArePerSecondOfItsUtimesAtAnySpeed) {
     apps::SimNodeOptions options;
     options.speed = speed;
     apps::SimNode node(s, bus, options);
-    node.set_calibration(drivers::calibrate(s.motors(), drivers::JointTable::load_csv(kJoints)).joints);
+    const auto table = drivers::JointTable::load_csv(kJoints);
+    node.set_calibration(drivers::calibrate(s.motors(), table, nico_plan(table)).joints);
     nico_lcm::imu_t imu;
     nico_lcm::joint_state_t state;
     bus.subscribe(runtime::kImuChannel, [&](const std::string&, const std::vector<uint8_t>& b) {
@@ -213,7 +219,7 @@ TEST(SimNode, ClampsJointCommandsToTheRangeAndRejectsNonFiniteOnes) {
   const auto table = drivers::JointTable::load_csv(kJoints);
   runtime::LcmBus bus("memq://");
   apps::SimNode node(s, bus);
-  node.set_calibration(drivers::calibrate(s.motors(), table).joints);
+  node.set_calibration(drivers::calibrate(s.motors(), table, nico_plan(table)).joints);
   const double high = table.at("neck_pan").range_max;
   publish(bus, runtime::kJointCommandChannel, joint_command("neck_pan", high + 1.0, 0.0, runtime::now_utime()));
   publish(bus, runtime::kJointCommandChannel,
@@ -235,7 +241,7 @@ TEST(SimNode, TheWatchdogHoldsJointsWhoseCommandsStop) {
   const auto table = drivers::JointTable::load_csv(kJoints);
   runtime::LcmBus bus("memq://");
   apps::SimNode node(s, bus);
-  node.set_calibration(drivers::calibrate(s.motors(), table).joints);
+  node.set_calibration(drivers::calibrate(s.motors(), table, nico_plan(table)).joints);
   const int64_t t0 = runtime::now_utime();
   publish(bus, runtime::kJointCommandChannel, joint_command("neck_pan", 1.0, 0.2, t0));  // 5 s away
   while (bus.handle(0)) {

@@ -17,6 +17,11 @@ namespace {
 
 const std::string kScene = std::string(NICO_SOURCE_DIR) + "/models/nico/scene_reach.xml";
 const std::string kJoints = std::string(NICO_SOURCE_DIR) + "/models/nico/joints.csv";
+/// Nico's safe calibration order (models/nico/robot.toml) for the joints of `table`.
+drivers::CalibrationPlan nico_plan(const drivers::JointTable& table) {
+  return drivers::CalibrationPlan::from_description(
+      body::RobotDescription::load(std::string(NICO_SOURCE_DIR) + "/models/nico/robot.toml"), table);
+}
 
 SimOptions seeded(uint64_t seed) {
   SimOptions options;
@@ -86,7 +91,7 @@ TEST(Simulator, CalibratesAllJointsWithinACountOfTruth) {
   std::map<std::string, std::set<int64_t>> true_references;
   for (uint64_t seed : {11u, 12u}) {
     Simulator s(kScene, seeded(seed));
-    const auto result = drivers::calibrate(s.motors(), table);
+    const auto result = drivers::calibrate(s.motors(), table, nico_plan(table));
     ASSERT_EQ(result.joints.size(), 21);
     const auto offsets = s.truth().encoder_offsets();
     const auto q = s.truth().joint_positions();
@@ -109,22 +114,22 @@ TEST(Simulator, EachFaultFailsCalibrationWithMotorsStopped) {
     Simulator s(kScene);
     s.motors().inject_obstruction(s.motors().joint_index("neck_pitch"), -0.3);
     only.joints = {"neck_pitch", "neck_pan"};
-    EXPECT_THROW(drivers::calibrate(s.motors(), table, only), drivers::EarlyStallError);
+    EXPECT_THROW(drivers::calibrate(s.motors(), table, nico_plan(table), only), drivers::EarlyStallError);
     EXPECT_FALSE(any_commanded(s.motors()));
   }
   {
     Simulator s(kScene);
     s.motors().remove_limiter(s.motors().joint_index("neck_pan"), drivers::LimiterSide::kLower);
-    EXPECT_THROW(drivers::calibrate(s.motors(), table, only), drivers::NeverStalledError);
+    EXPECT_THROW(drivers::calibrate(s.motors(), table, nico_plan(table), only), drivers::NeverStalledError);
     EXPECT_FALSE(any_commanded(s.motors()));
   }
   {
     Simulator s(kScene);
     s.motors().kill_encoder(s.motors().joint_index("neck_pitch"));
-    EXPECT_THROW(drivers::calibrate(s.motors(), table, only), drivers::EncoderNotMovingError);
+    EXPECT_THROW(drivers::calibrate(s.motors(), table, nico_plan(table), only), drivers::EncoderNotMovingError);
     EXPECT_FALSE(any_commanded(s.motors()));
     s.motors().clear_faults();
-    EXPECT_NO_THROW(drivers::calibrate(s.motors(), table, only));
+    EXPECT_NO_THROW(drivers::calibrate(s.motors(), table, nico_plan(table), only));
   }
 }
 
@@ -168,8 +173,7 @@ TEST(Simulator, SceneMovesMocapBodiesAndTruthSeesThem) {
   EXPECT_TRUE(s.truth().body_pose("target").quaternion.isApprox(Eigen::Vector4d(1, 0, 0, 0)));
   EXPECT_THROW(s.scene().set_position("table", Eigen::Vector3d::Zero()), std::out_of_range);
   EXPECT_THROW(s.truth().caregiver_head(), std::out_of_range);
-  EXPECT_TRUE(s.truth().hand_ball("right").isApprox(s.world().site_position("right_hand_ball")));
-  EXPECT_THROW(s.truth().hand_ball("middle"), std::invalid_argument);
+  EXPECT_TRUE(s.truth().hand().isApprox(s.world().site_position(s.robot().hand_site)));
 }
 
 TEST(Simulator, JointAttentionSceneHasTheCaregiver) {

@@ -17,6 +17,7 @@ from nico.body.frames import BodyFrames
 from nico.body.kinematics import ArmKinematics, to_eye_mm
 from nico.core import control, vision
 from nico.core.learning import Rbfn
+from nico.core.robot_description import NICO
 from nico.experiments.figures import pyplot, save_figure
 from nico.experiments.sweeps import run_tasks
 from nico.experiments.thesis import Context, Outcome
@@ -25,7 +26,7 @@ from nico.skills.babbling import BabbleConfig, ready_robot
 from nico.skills.reaching import itga_protocols as reaching
 from nico.skills.robot_reacher import RobotReachConfig, RobotReacher, target_positions
 
-PAN, TILT = "neck_pan", "head_pitch"  #: the turn's joints
+PAN, TILT = NICO.pan_joint, NICO.tilt_joint  #: the turn's joints
 HEADLINE_DEG = 15.0  #: the turn angle of the headline metrics
 
 
@@ -50,7 +51,7 @@ class TurnedHead:
 
     def __init__(self):
         self.frames = BodyFrames("reach")
-        self.frames.world.reset_to_keyframe("babble")
+        self.frames.world.reset_to_keyframe(NICO.babble_keyframe)
         q = self.frames.world.joint_positions
         self.reference = {n: q[self.frames.world.joint_index(n)] for n in (PAN, TILT)}
         self.model_from_world = self.eye_from_world({})

@@ -14,13 +14,14 @@ import numpy as np
 from nico.body.kinematics import ARM_JOINTS, HAND_SITE, NECK_JOINTS, ArmKinematics
 from nico.core import vision
 from nico.core.paths import scene_path
+from nico.core.robot_description import NICO
 from nico.experiments.figures import pyplot, save_figure
 from nico.experiments.path_shape import more_curved, paired_note, path_length_ratio
 from nico.experiments.thesis import Context, Outcome, thesis
 from nico.skills.babbling import BabbleConfig, BabbleDataset
 from nico.skills.reaching import itga_protocols as reaching
 
-EYE = "right_eye_peripheral"  #: the camera of Fig. 5.3
+EYE = NICO.right_camera  #: the camera of Fig. 5.3
 POSTURES = 1000  #: Fig. 5.3's random postures
 ENLARGEMENT = thesis("sec5_1_neck.fig5_5_neck_range_enlargement")
 STEP_MM = float(thesis("sec5_1_neck.fig5_4_step_size_mm"))
@@ -52,7 +53,7 @@ def eye_and_hand_positions(neck_range: float, count: int, rng: np.random.Generat
     from nico._core import sim
 
     world = sim.World(str(scene_path("reach")))
-    world.reset_to_keyframe(BabbleConfig().keyframe)
+    world.reset_to_keyframe(BabbleConfig().start_keyframe)
     start = world.joint_positions.copy()
     ranges = {j.name: (j.range_min, j.range_max) for j in world.joints}
     eye, hand = [], []

@@ -42,6 +42,7 @@ from nico.body.kinematics import (
 from nico.core import control, vision
 from nico.core.learning import Rbfn
 from nico.core.paths import scene_path
+from nico.core.robot_description import NICO
 from nico.robot import pointing_events
 from nico.robot.handle import Robot
 from nico.robot.pointing_events import PointingEvents
@@ -58,21 +59,13 @@ from nico.skills.attention.protocols import (
     training_inputs,
 )
 from nico.skills.pointing.trunk_turn import familiar_place, turned_point
-from nico.skills.robot_reacher import REST_POSTURE_RAD
 
 SCENE = "joint_attention"
 #: The joints a point moves: the arm, the trunk, and the neck turning back.
-POINT_JOINTS = (*ARM_JOINTS, "waist", "neck_pan")
+TRUNK, PAN = NICO.trunk_joint, NICO.pan_joint
+POINT_JOINTS = (*ARM_JOINTS, TRUNK, PAN)
 #: The joints that aim the cameras.
-HEAD_JOINTS = (
-    "neck_pitch",
-    "neck_roll",
-    "neck_pan",
-    "head_pitch",
-    "eye_tilt",
-    "left_eye_pan",
-    "right_eye_pan",
-)
+HEAD_JOINTS = (*NICO.neck_joints, *NICO.eye_joints)
 
 
 @dataclasses.dataclass
@@ -118,7 +111,9 @@ class EmbodiedRobot:
         self.robot = Robot.simulated(SCENE, seed)
         self.robot.calibrate()
         self.rng = np.random.default_rng(seed + 40_000)  # the eye-cue estimator's noise
-        self.arm = ArmKinematics(SCENE, keyframe="babble")  # the arm's limits and mid-range posture
+        self.arm = ArmKinematics(
+            SCENE, keyframe=NICO.babble_keyframe
+        )  # the arm's limits and mid-range posture
         self.frames = BodyFrames(SCENE)
         self.familiar = familiar_place(net)
         w = self.config.face_width
@@ -132,11 +127,9 @@ class EmbodiedRobot:
         self.face_errors: list[float] = []  #: per rendered frame: estimated vs true head direction [deg]
         self.face_missed = 0  #: frames whose facial features were not all found
         self._last_pose = None
-        self._home_posture = head_posture("home")
-        self._look_posture = head_posture("look_table")
-        self.robot.command_positions(
-            self._home_posture | dict(zip(ARM_JOINTS, REST_POSTURE_RAD, strict=True))
-        )
+        self._home_posture = head_posture(NICO.power_on_keyframe)
+        self._look_posture = head_posture(NICO.look_keyframe)
+        self.robot.command_positions(self._home_posture | dict(zip(ARM_JOINTS, NICO.arm_rest, strict=True)))
         self.robot.tick(20)
 
     @property
@@ -179,7 +172,7 @@ class EmbodiedRobot:
         the arm has come to rest."""
         c, start = self.config, self.time_s
         waist, arm = turned_point(self.net, self.arm, self.frames, target_mm, self.familiar, c.trunk_turn)
-        pan = self._home_posture["neck_pan"] - waist
+        pan = self._home_posture[PAN] - waist
         plan = np.concatenate([arm, np.degrees([waist, pan])])
         speeds = np.radians(np.abs(plan - self._deg(POINT_JOINTS))) / c.point_s
         command = plan.copy()
@@ -216,8 +209,8 @@ class EmbodiedRobot:
 
     def retract(self) -> None:
         """The arm back to rest, the trunk and the neck back to face the caregiver."""
-        rest = dict(zip(ARM_JOINTS, REST_POSTURE_RAD, strict=True))
-        self.look(rest | {"waist": 0.0, "neck_pan": self._home_posture["neck_pan"]}, self.attention.retract_s)
+        rest = dict(zip(ARM_JOINTS, NICO.arm_rest, strict=True))
+        self.look(rest | {TRUNK: 0.0, PAN: self._home_posture[PAN]}, self.attention.retract_s)
 
     def watch(self, direction: np.ndarray) -> np.ndarray:
         """The caregiver's head turned to ``direction``, rendered and estimated, the camera where the body

@@ -35,10 +35,11 @@ from nico._core.vision import (
 from nico.body.kinematics import eye_from_world
 from nico.core.geometry import matrix_quaternion, quaternion_matrix
 from nico.core.paths import scene_path
+from nico.core.robot_description import NICO
 from nico.skills.attention.caregiver import OBJECTS_MM, REFERENCE_POSE, direction_to, slerp, unit
 
 #: The robot's camera that watches the caregiver.
-CAMERA = "left_eye_foveal"
+CAMERA = NICO.foveal_camera
 HEAD_BODY = "caregiver_head"
 #: The site on the head's facing axis (its z axis).
 GAZE_SITE = "caregiver_gaze"
@@ -84,7 +85,7 @@ class HeadPoseCamera:
     ):
         if simulator is None:
             simulator = sim.Simulator(str(scene_path(scene)))
-            simulator.world.reset_to_keyframe("home")
+            simulator.world.reset_to_keyframe(NICO.power_on_keyframe)
             simulator.world.forward_kinematics()
         self.simulator = simulator
         self.renderer = sim.CameraRenderer(simulator.world)
@@ -92,7 +93,7 @@ class HeadPoseCamera:
         k, lens = self.renderer.intrinsics(CAMERA, width, height), self.renderer.distortion(CAMERA)
         self.camera = CameraModel(width, height, k.fx, k.fy, k.cx, k.cy, lens.k1, lens.k2)
         home = sim.World(str(scene_path(scene)))
-        home.reset_to_keyframe("home")
+        home.reset_to_keyframe(NICO.power_on_keyframe)
         home.forward_kinematics()
         self.eye_from_world = eye_from_world(home)  # the Fig. 6.5 frame is the eye camera's at home
         self.features, self.facing = head_model(scene)

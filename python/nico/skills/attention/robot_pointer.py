@@ -12,6 +12,7 @@ from nico.body.frames import WAIST, BodyFrames, transform
 from nico.body.kinematics import ArmKinematics
 from nico.core import control
 from nico.core.learning import Rbfn
+from nico.core.robot_description import NICO
 from nico.skills.attention.caregiver import OBJECTS_MM
 from nico.skills.pointing.trunk_turn import familiar_place, turned_point
 
@@ -27,7 +28,7 @@ class RobotPointer:
         self.frames = BodyFrames(SCENE)
         self.trunk_turn = trunk_turn
         self.familiar = familiar_place(self.net)
-        self.arm = ArmKinematics(SCENE, keyframe="babble")
+        self.arm = ArmKinematics(SCENE, keyframe=NICO.babble_keyframe)
         self._points: dict[str, tuple[str, float]] = {}
 
     def point(self, name: str) -> tuple[str, float]:
@@ -38,7 +39,7 @@ class RobotPointer:
                 self.net, self.arm, self.frames, OBJECTS_MM[name], self.familiar, self.trunk_turn
             )
             # The exact arm with the trunk turned; its eye frame is the model's frame at that turn.
-            arm = ArmKinematics(SCENE, posture={WAIST: waist}, keyframe="babble")
+            arm = ArmKinematics(SCENE, posture={WAIST: waist}, keyframe=NICO.babble_keyframe)
             to_model = self.frames.model_from_home(waist)
             shoulder, hand = arm.shoulder_mm(), arm(theta)
             angles = {
