@@ -5,6 +5,7 @@ result is strict JSON with the summary it promises."""
 import functools
 import json
 
+import numpy as np
 import pytest
 from nico.experiments.peers import attention_learners as al
 from nico.experiments.sweeps import SerialExecutor
@@ -16,6 +17,15 @@ from nico.skills.attention.learners.base import AttentionLearnerPeer, peer_rate
 CONFIG = ja.AttentionConfig()
 NAMES = list(ja.SUBJECTS)
 CHANCE = 1 / len(ja.OBJECT_NAMES)
+
+
+@pytest.fixture
+def heads_that_point(monkeypatch):
+    """Caregivers like the peers' papers assume, whose heads turn toward what they look at (part of the way,
+    by the population's gains): the eye-only ranges closed."""
+    for name, subject in list(ja.SUBJECTS.items()):
+        pointing = subject.replace(eye_only_range_yaw_deg=0.0, eye_only_range_pitch_deg=0.0)
+        monkeypatch.setitem(ja.SUBJECTS, name, pointing)
 
 
 def mixed(peer: type[AttentionLearnerPeer], episodes: int, seed: int = 0) -> float:
@@ -36,7 +46,7 @@ def test_the_pointing_learner_gives_the_protocols_rates_exactly():
     assert mixed(PointingLearner, 100) == ja.mixed_rate(CONFIG, 0, NAMES)
 
 
-def test_passive_self_labels_are_noisy_but_informative():
+def test_passive_self_labels_are_noisy_but_informative(heads_that_point):
     # Nagai et al. 2003: the robot's own early guesses are often wrong; the learning has to outvote them.
     learner = PassiveFollowingLearner(CONFIG, 0)
     episodes = [e for i, n in enumerate(NAMES) for e in ja.collect(n, 40, CONFIG, 7 + i, robot_points=False)]
@@ -44,7 +54,7 @@ def test_passive_self_labels_are_noisy_but_informative():
     assert CHANCE + 0.2 < right < 0.9
 
 
-def test_self_labelled_following_needs_far_more_episodes_than_pointing():
+def test_self_labelled_following_needs_far_more_episodes_than_pointing(heads_that_point):
     # Thesis Table 6.1: Nagai et al.'s self-labelled learning took 45-48e4 samples, pointing 100. Here the
     # passive learner, with ten times the pointing learner's episodes, stays below it, yet above chance.
     assert str(thesis("table6_1.nagai.samples")).startswith("45")
@@ -56,15 +66,17 @@ class WithoutHabituation(TdLearner):
     habituation = 0.0
 
 
-def test_td_gaze_following_needs_habituation():
+def test_td_gaze_following_needs_habituation(heads_that_point):
     # Triesch et al. 2006: habituation belongs to the basic set of mechanisms; without it the model infant
     # keeps looking at the (more attractive) caregiver and seldom learns where her head points.
-    learned, stuck = mixed(TdLearner, 300), mixed(WithoutHabituation, 300)
-    assert learned > CHANCE + 0.3
-    assert learned - stuck > 0.15
+    seeds = (0, 1, 2)
+    learned = np.array([mixed(TdLearner, 300, seed) for seed in seeds])
+    stuck = np.array([mixed(WithoutHabituation, 300, seed) for seed in seeds])
+    assert learned.min() > CHANCE + 0.3
+    assert (learned > stuck).all() and (learned - stuck).mean() > 0.1
 
 
-def test_td_learns_with_more_episodes():
+def test_td_learns_with_more_episodes(heads_that_point):
     # Triesch et al. 2006: gaze following emerges gradually over the time steps of learning.
     assert mixed(TdLearner, 300) > mixed(TdLearner, 20) + 0.1
 

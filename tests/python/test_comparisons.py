@@ -42,8 +42,6 @@ DISTINCTIVE = {
 
 #: Literals equal to a distinctive thesis number that are not that number, by (module, value): why.
 ALLOWED = {
-    ("skills/attention/caregiver.py", 0.62): "ada's mean settling time [s], a simulated caregiver's habit",
-    ("skills/attention/caregiver.py", 0.85): "dan's share of the gaze shift made by the head",
     ("skills/reaching/reachability.py", 0.4): "the target box's half-height per unit of depth",
     (
         "skills/forward_models/lwr.py",

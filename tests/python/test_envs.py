@@ -11,6 +11,8 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 from nico.envs.joint_attention import NicoJointAttentionEnv
 from nico.envs.reach import NicoReachEnv
+from nico.skills.attention import caregiver as cg
+from nico.skills.attention import protocols as ja
 from nico.skills.attention.protocols import OBJECT_NAMES, AttentionConfig
 
 
@@ -163,20 +165,24 @@ def test_she_follows_the_robots_point_after_her_social_delay():
     assert info["looked_at"] == "" and observation["since_point_s"][0] == -1.0
     observation, *_, info = env.step(7 + OBJECT_NAMES.index("R"))  # point at R
     assert observation["pointed"] == 1 + OBJECT_NAMES.index("R") and info["looked_at"] == "R"
-    seen, since = [], []
+    seen, her_time = [], []
     for _ in range(100):
         observation, _, terminated, _, info = env.step(0)
         if info["attended"] == "R":
             seen.append(observation["head"])
-            since.append(observation["since_point_s"][0])
+            her_time.append(info["time_s"] - env.offset_s)
         if terminated:
             break
-    # his eyes reach R a quarter second into his head's turn, which ends at his social delay after completion
-    response = env.response
-    assert since[0] == pytest.approx(response.settle_s - response.turn_s + 0.25, abs=0.15)
-    assert since[-1] == pytest.approx(response.settle_s + response.dwell_s, abs=0.15) and terminated
-    # his head turns right (negative yaw) and down toward R, not all the way (a share of ~0.85)
-    assert seen[-1][0] < -5.0 and seen[-1][1] > 15.0
+    # his eyes reach R a saccade after they start, just before his head does; they leave R just before his
+    # head turns back, at his social delay after completion plus his dwell
+    r = env.response
+    assert her_time[0] == pytest.approx(r.settle_s - r.turn_s - r.eye_lead_s + r.saccade_s, abs=0.1)
+    assert her_time[-1] == pytest.approx(r.settle_s + r.dwell_s - r.eye_lead_s, abs=0.1) and terminated
+    # his eyes look well aside, his head turns down toward R but barely sideways: R lies about at the edge
+    # of his eye-only range of yaw
+    eye_yaw = ja.pose_angles(r.gaze_target)[0, 0]
+    assert eye_yaw < -10.0 and abs(eye_yaw) - cg.SUBJECTS["dan"].parameters["eye_only_range_yaw_deg"] < 2.0
+    assert abs(seen[-1][0]) < 2.0 and seen[-1][1] > 8.0
 
 
 def test_the_rendered_head_pose_is_close_to_the_truth():
@@ -213,5 +219,6 @@ def test_the_training_example_learns_joint_attention():
     spec.loader.exec_module(example)
     result = example.main(["--episodes", "1000", "--eval-every", "500", "--eval-episodes", "100"])
     assert [p["episodes"] for p in result["curve"]] == [0, 500, 1000]
-    # better than random (which answers before she looks), and than guessing the object (1/6) once she does
-    assert result["final_success_rate"] > max(0.5, result["random_success_rate"] + 0.4)
+    # better than random (which answers before she looks), and than twice guessing the object (1/6) once she
+    # does: her head alone cannot tell objects within her eye-only range apart, so no policy of it nears 1
+    assert result["final_success_rate"] > max(2 / 6, result["random_success_rate"] + 0.3)

@@ -15,20 +15,22 @@ from nico.skills.attention.caregiver import OBJECTS_MM, SUBJECTS, Caregiver
 
 def test_five_distinct_subjects_and_a_response_that_looks_at_the_object():
     assert len(cg.SUBJECTS) >= 5
-    assert len({(s.settle_mean_s, s.head_share) for s in cg.SUBJECTS.values()}) == len(cg.SUBJECTS)
+    assert len({tuple(s.parameters.values()) for s in cg.SUBJECTS.values()}) == len(cg.SUBJECTS)
     response = cg.Caregiver(cg.SUBJECTS["ada"], seed=1).respond("LL")
-    gaze = cg.direction_to(cg.OBJECTS_MM[response.looked_at])
-    assert np.allclose(response.head(-5.0)[0], cg.REFERENCE_POSE)  # looking at the robot before
+    gaze = response.gaze_target
+
+    def off_robot(direction):
+        return np.degrees(np.arccos(np.clip(direction @ cg.REFERENCE_POSE, -1.0, 1.0)))
+
+    sway = 4 * cg.SUBJECTS["ada"].parameters["sway_sd_deg"]
+    assert off_robot(response.head(-5.0)[0]) < sway  # looking at the robot before, swaying
     resting = response.head(response.settle_s + 0.5 * response.dwell_s)[0]
     assert np.allclose(np.linalg.norm(resting), 1.0)
     # The head turns part of the way; the eyes finish the shift.
-    turned = np.degrees(np.arccos(resting @ cg.REFERENCE_POSE))
-    full = np.degrees(np.arccos(gaze @ cg.REFERENCE_POSE))
-    assert 0.5 * full < turned < full
+    assert 0.2 * off_robot(gaze) < off_robot(resting) < off_robot(gaze)
     assert np.allclose(response.gaze(response.settle_s)[0], gaze, atol=1e-9)
-    assert np.allclose(
-        response.head(response.settle_s + response.dwell_s + response.turn_s + 0.1)[0], cg.REFERENCE_POSE
-    )
+    after = response.settle_s + response.dwell_s + response.turn_s + 0.1
+    assert off_robot(response.head(after)[0]) < sway
 
 
 def test_noisy_truth_estimator_has_its_documented_error():
@@ -42,23 +44,55 @@ def test_noisy_truth_estimator_has_its_documented_error():
 
 def test_social_delays_as_the_thesis_measures_them():
     delays = ja.social_delays(ja.AttentionConfig(), seed=0, per_subject=40)
-    assert delays["mean_s"] == pytest.approx(2.08, abs=0.3)
-    assert delays["sd_s"] == pytest.approx(0.67, abs=0.2)
+    # The true delay comes out of the caregivers' stated timing: a share of the point watched, a choice
+    # reaction time among the six objects, the head turn.
+    expected = []
+    for subject in cg.SUBJECTS.values():
+        p = subject.parameters
+        choice = p["simple_reaction_s"] + p["choice_s_per_bit"] * np.log2(7)
+        reaction = choice * np.exp(p["reaction_log_sd"] ** 2 / 2)  # the lognormal's mean
+        turn = p["head_duration_base_s"] + p["head_duration_per_deg_s"] * 15.0  # a typical head turn
+        expected.append(-1.5 * (1 - p["wait_share"]) + reaction + turn)
+    assert delays["true_mean_s"] == pytest.approx(np.mean(expected), abs=0.15)
     # The filtered curve's minimum comes after the true settling, by about half the filter's width.
     assert 0.3 < delays["mean_s"] - delays["true_mean_s"] < 1.2
     assert delays["sim_minutes_per_100"] < 30.0
 
 
-def test_a_consistent_subject_is_learned_almost_perfectly():
+def test_a_subject_whose_head_makes_the_whole_shift_is_learned_almost_perfectly(monkeypatch):
+    """The learner itself: a caregiver whose head points at the object, steadily, and rests there past the
+    sampling moment."""
+    pointer = cg.SUBJECTS["dan"].replace(
+        eye_only_range_yaw_deg=0.0,
+        eye_only_range_pitch_deg=0.0,
+        head_gain_yaw=1.0,
+        head_gain_pitch=1.0,
+        dwell_median_s=3.5,
+        dwell_log_sd=0.1,
+        head_amplitude_cv=0.05,
+    )
+    monkeypatch.setitem(cg.SUBJECTS, "dan", pointer)
     config = ja.AttentionConfig(pose_noise_deg=0.5)
     rate = ja.recognition_rate(ja.collect("dan", 80, config, 3), ja.tests("dan", 20, config, 3), config)
     assert rate >= 0.9
 
 
+def test_objects_within_the_eye_only_range_share_a_head_pose():
+    """L and R lie 15 and 13 deg to either side: within a typical eye-only range the head does not turn
+    toward either, so the head alone cannot tell them apart, and the eyes can."""
+    subject = cg.SUBJECTS["ada"].replace(fixation_sd_of_size=0.0, head_amplitude_cv=0.0)
+    assert subject.parameters["eye_only_range_yaw_deg"] > 15.0
+    left, right = (cg.Caregiver(subject, 0).respond(o) for o in ("L", "R"))
+    head = ja.pose_angles(np.array([left.head_target, right.head_target]))
+    eyes = ja.pose_angles(np.array([left.gaze_target, right.gaze_target]))
+    assert np.linalg.norm(head[0] - head[1]) < 0.5
+    assert np.linalg.norm(eyes[0] - eyes[1]) > 25.0
+
+
 def test_protocols_and_the_eye_cue_across_subjects():
     result = ja.experiment([0], ["thesis", "eye_cue"])["metrics"]
-    assert result["same_subject_rate"] >= 0.8
-    assert result["mixed_rate"] >= 0.75
+    chance = 1 / len(ja.OBJECT_NAMES)
+    assert result["same_subject_rate"] > chance + 0.4 and result["mixed_rate"] > chance + 0.4
     assert result["cross_subject_rate"] < result["same_subject_rate"]  # subjects differ
     assert result["eye_cue_cross_subject_rate"] > result["cross_subject_rate"]
 
@@ -75,10 +109,15 @@ def test_the_learner_picks_its_spread_and_margin_by_cross_validation():
 
 
 @pytest.mark.slow
-def test_issue_7_rates_over_seeds():
-    result = ja.experiment([0, 1, 2, 3, 4])["metrics"]
-    assert result["mixed_rate"] >= 0.85  # the thesis's 85 %
-    assert result["eye_cue_cross_subject_rate"] > result["cross_subject_rate"] + 0.1
+def test_over_seeds_the_eyes_and_a_measured_window_recover_what_the_head_alone_loses():
+    """The head alone cannot tell apart objects within a caregiver's eye-only range, and a fixed 2-s sample
+    catches heads already turning back; her eyes, sampled at her measured delay, tell them apart."""
+    variants = ja.experiment([0, 1, 2, 3, 4], ["thesis", "learned_window_eye_cue"], image_poses=0)
+    rates = variants["metrics"]["variants"]
+    head, both = rates["thesis"], rates["learned_window_eye_cue"]
+    assert both["cross_subject"]["mean"] >= 0.9
+    for protocol in ("same_subject", "cross_subject", "mixed"):
+        assert both[protocol]["mean"] > head[protocol]["mean"] + 0.15, protocol
 
 
 def test_pointing_events_go_out_on_lcm_and_time_the_sample():
@@ -121,7 +160,7 @@ def test_the_caregiver_follows_the_robots_arm_to_the_object_it_indicates(tmp_pat
     assert alone.point("R")[1] > 8.0 and alone.point("RR")[1] > 8.0
     # An episode's caregiver answers the indicated object, not the intended one.
     config = ja.AttentionConfig(pointing_model=path)
-    care = Caregiver(dataclasses.replace(SUBJECTS["ada"], wrong_object_p=0.0), 3)
+    care = Caregiver(SUBJECTS["ada"].replace(wrong_object_p=0.0), 3)
     rng = np.random.default_rng(6)
     for number in range(12):
         episode = ja.learning_episode(care, config, rng, PointingEvents(), number)

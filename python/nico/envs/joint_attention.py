@@ -11,7 +11,8 @@ the table (§6.2, ``caregiver.OBJECTS_MM``), where it does not. ``initiator`` se
   meant or, with a ``pointing_model``, to the one its arm line passes closest to.
 
 She attends to the object she looks at while her eyes rest on it (within ``ATTEND_DEG``); her head turns
-only part of the way there (``Subject.head_share``). ``reward``:
+only part of the way there, and not at all along an axis where the object lies within her eye-only range
+(``caregiver``, ``gaze_shift``). ``reward``:
 
 - "answer" (the default; the thesis's evaluation): the robot's first look at an object ends the episode and
   pays 1 when she attends to that object then, else 0.

@@ -6,7 +6,7 @@ estimated. The forward model is the reaching experiment's, from the robot's own 
 from __future__ import annotations
 
 from nico.experiments import attention_figures
-from nico.experiments.thesis import Context, Outcome, thesis
+from nico.experiments.thesis import Context, Outcome
 from nico.experiments.thesis.reaching import babble_config
 from nico.skills.attention import embodied as embodied_attention
 from nico.skills.attention.caregiver import SUBJECTS
@@ -41,10 +41,7 @@ def run(ctx: Context) -> Outcome:
             f"{setting}; every frame rendered (320x240 foveal), the point made by the motors"
         ),
         "attend.pointed": "the caregiver judges the arm line, as the thesis's subjects did",
-        "attend.delay_mean": (
-            f"sd {m['delay_sd_s']:.2f} s (thesis {thesis('fig6_7_social_delay.sd_s')}); from the rendered "
-            "head poses' velocity curve"
-        ),
+        "attend.delay_mean": "from the rendered head poses' velocity curve, as §6.3.1 reads it",
         "attend.head_pose": (
             f"{m['frames']} frames, {m['head_pose_found_fraction']:.0%} with every facial feature found"
         ),

@@ -38,11 +38,21 @@ def run(ctx: Context) -> Outcome:
     )
     if "single_frame" in m["variants"]:
         above += f" (one frame, as the thesis took it: {m['variants']['single_frame']['mixed']['mean']:.2f})"
+    below = (
+        "; below the thesis: the caregivers' heads make only part of each gaze shift, and none of it along "
+        "an axis where the object lies within their eye-only range (L and R, to either side of the middle, "
+        "share one head pose), where the thesis's subjects were asked to move their heads whenever possible; "
+        f"and {m['sampled_at_rest']:.0%} of the learning samples, {a.sample_delay_s:g} s after completion, "
+        "caught the head still resting on the object"
+    )
 
     notes = {
         "attention.delay_mean": (
-            f"minimum of the {a.box_frames}-frame box-filtered head-velocity curve after the turn; the "
-            "subjects' settling times were chosen to match the thesis's distribution"
+            f"minimum of the {a.box_frames}-frame box-filtered head-velocity curve after the turn, "
+            f"{m['social_delay_mean_s'] - m['social_delay_true_mean_s']:.2f} s after the head comes to rest; "
+            "the caregivers' timing is the population model's (a share of the point watched, a Hick-Hyman "
+            "choice among six objects, a main-sequence head turn), none of it set to the thesis's delay; "
+            f"their heads come to rest {m['social_delay_true_mean_s']:.2f} s after completion on average"
         ),
         "attention.collection_minutes": "simulated time of the learning episodes",
         "attention.table6_1": "mixed to same-subject rate; Nagai's model: 45–48e4 samples, Triesch et al.: "
@@ -50,9 +60,11 @@ def run(ctx: Context) -> Outcome:
         "attention.eye_cue": f"beyond the thesis; {runs}",
     }
     for key in ("same_subject", "cross_subject", "mixed"):
-        beyond = key == "mixed" and rates[key]["mean"] > thesis(f"sec6_3_2_recognition.{key}")
+        reference = thesis(f"sec6_3_2_recognition.{key}")
+        beyond = key == "mixed" and rates[key]["mean"] > reference
+        short = rates[key]["mean"] < reference
         notes[f"attention.{key}"] = f"± {rates[key]['ci95']:.2f}, {runs}; {caveat}" + (
-            above if beyond else ""
+            above if beyond else below if short else ""
         )
     notes["attention.fig6_9_misclassified"] = (
         f"{m['fig6_9']['misclassified']} of 100 misclassified (the thesis's "

@@ -275,6 +275,7 @@ class EmbodiedRobot:
             self._eyes(response.gaze(np.array(times))),
             response.settle_s,
             self.time_s - begin,
+            response.dwell_s,
         )
         return episode, record
 
@@ -298,6 +299,7 @@ class EmbodiedRobot:
             self._eyes(response.gaze(times)),
             response.settle_s,
             times[-1],
+            response.dwell_s,
         )
         i = still_moment(episode, a)
         return response.looked_at, episode.sample(times[i], a.cue, a.pose_frames), self.time_s - begin

@@ -24,6 +24,7 @@ from nico.core import learning
 from nico.robot import pointing_events
 from nico.robot.pointing_events import PointingEvents
 from nico.skills.attention.caregiver import OBJECTS_MM, SUBJECTS, Caregiver, Response
+from nico.skills.attention.gaze_shift import direction_of, pose_angles
 from nico.skills.attention.robot_pointer import pointer
 
 OBJECT_NAMES = tuple(OBJECTS_MM)
@@ -61,20 +62,10 @@ class AttentionConfig:
     pointing_model: str | None = None
 
 
-def pose_angles(direction: np.ndarray) -> np.ndarray:
-    """(yaw, pitch) [deg] of unit directions relative to the reference pose [0, 0, -1]: the two independent
-    components of the head pose."""
-    d = np.atleast_2d(direction)
-    return np.degrees(np.column_stack([np.arctan2(d[:, 0], -d[:, 2]), np.arctan2(d[:, 1], -d[:, 2])]))
-
-
 def noisy(directions: np.ndarray, sigma_deg: float, rng: np.random.Generator) -> np.ndarray:
     """The noisy-truth estimator: each direction turned by independent small angles (sigma per axis)."""
     d = np.atleast_2d(directions)
-    angles = pose_angles(d) + rng.normal(0.0, sigma_deg, size=(len(d), 2))
-    yaw, pitch = np.radians(angles).T
-    v = np.column_stack([np.tan(yaw), np.tan(pitch), -np.ones(len(d))])
-    return v / np.linalg.norm(v, axis=1, keepdims=True)
+    return direction_of(pose_angles(d) + rng.normal(0.0, sigma_deg, size=(len(d), 2)))
 
 
 @dataclasses.dataclass
@@ -87,6 +78,11 @@ class Episode:
     eyes: np.ndarray  #: measured eye directions per frame
     true_delay_s: float
     sim_s: float  #: simulated duration of the whole episode
+    true_dwell_s: float  #: how long the head truly rests on the object before turning back
+
+    def at_rest(self, delay_s: float) -> bool:
+        """The head truly rests on the object ``delay_s`` after completion."""
+        return self.true_delay_s <= delay_s <= self.true_delay_s + self.true_dwell_s
 
     def filtered_velocity(self, box_frames: int) -> np.ndarray:
         """Head-pose velocity (yaw, pitch) [deg/s] box-filtered over ``box_frames``: the pose change across
@@ -171,7 +167,15 @@ def learning_episode(
     times = times + completion - events.completion_s(number)  # the same instants, on the received clock
     sim_s = completion + hold + config.retract_s - start_s
     return Episode(
-        caregiver.subject.name, target, response.looked_at, times, head, eyes, response.settle_s, sim_s
+        caregiver.subject.name,
+        target,
+        response.looked_at,
+        times,
+        head,
+        eyes,
+        response.settle_s,
+        sim_s,
+        response.dwell_s,
     )
 
 
@@ -181,7 +185,17 @@ def own_look_episode(caregiver: Caregiver, config: AttentionConfig, rng: np.rand
     response = caregiver.respond(str(rng.choice(OBJECT_NAMES)), config.point_s)
     end = response.settle_s + response.dwell_s
     times, head, eyes = _frames(response, config, rng, 0.0, end)
-    return Episode(caregiver.subject.name, "", response.looked_at, times, head, eyes, response.settle_s, end)
+    return Episode(
+        caregiver.subject.name,
+        "",
+        response.looked_at,
+        times,
+        head,
+        eyes,
+        response.settle_s,
+        end,
+        response.dwell_s,
+    )
 
 
 def still_input(episode: Episode, config: AttentionConfig) -> np.ndarray:
@@ -393,6 +407,8 @@ def social_delays(config: AttentionConfig, seed: int, per_subject: int = 100) ->
         "true_mean_s": float(true.mean()),
         "true_sd_s": float(true.std()),
         "measurement_error_s_mean": float(np.nanmean(np.abs(measured - true))),
+        #: the learning samples (at ``sample_delay_s``) taken while the head truly rests on the object
+        "sampled_at_rest": float(np.mean([e.at_rest(config.sample_delay_s) for e in episodes])),
         "sim_minutes_per_100": float(np.mean([e.sim_s for e in episodes]) * 100 / 60),
         "measured": measured,
     }
@@ -455,6 +471,8 @@ def experiment_metrics(variants: dict, delays: dict, config: AttentionConfig, se
         "mixed_rate": first["mixed"]["mean"],
         "social_delay_mean_s": delays["mean_s"],
         "social_delay_sd_s": delays["sd_s"],
+        "social_delay_true_mean_s": delays["true_mean_s"],  #: when the head truly comes to rest
+        "sampled_at_rest": delays["sampled_at_rest"],
         "sim_minutes_per_100_samples": delays["sim_minutes_per_100"],
         "pose_noise_deg": config.pose_noise_deg,
         "seeds": seeds,
