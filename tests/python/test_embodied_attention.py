@@ -112,7 +112,8 @@ def test_the_rendered_head_pose_follows_the_caregivers_response(run):
     episodes = run[0]["episodes"]
     for e in episodes:
         away = np.degrees(np.arccos(np.clip(-e.head[:, 2], -1, 1)))
-        assert away.max() > 10.0 and away[-1] < 2.0
+        # the least turn is toward B, whose pitch lies about 12 deg beyond dan's eye-only range: ~9 deg
+        assert away.max() > 5.0 and away[-1] < 2.0
         peak = e.times_s[int(np.argmax(away))]
         assert -1.5 < peak < e.times_s[-1]
 
