@@ -54,6 +54,10 @@ def run(ctx: Context) -> Outcome:
             "choice among six objects, a main-sequence head turn), none of it set to the thesis's delay; "
             f"their heads come to rest {m['social_delay_true_mean_s']:.2f} s after completion on average"
         ),
+        "attention.delay_sd": (
+            "mostly the spread across caregivers of the share of the point they watch before choosing, a "
+            "spread of our estimate, so weak evidence of the model"
+        ),
         "attention.collection_minutes": "simulated time of the learning episodes",
         "attention.table6_1": "mixed to same-subject rate; Nagai's model: 45–48e4 samples, Triesch et al.: "
         "10e4 steps",
