@@ -6,7 +6,7 @@ estimated. The forward model is the reaching experiment's, from the robot's own 
 from __future__ import annotations
 
 from nico.experiments import attention_figures
-from nico.experiments.thesis import Context, Outcome
+from nico.experiments.thesis import Context, Outcome, thesis
 from nico.experiments.thesis.reaching import babble_config
 from nico.skills.attention import embodied as embodied_attention
 from nico.skills.attention.caregiver import SUBJECTS
@@ -39,6 +39,13 @@ def run(ctx: Context) -> Outcome:
     notes = {
         "attend.recognition": (
             f"{setting}; every frame rendered (320x240 foveal), the point made by the motors"
+            + (
+                "; below the thesis: the caregivers' heads turn little or not at all toward objects within "
+                "their eye-only range, and the 2-s sample often finds a head already turning back (see the "
+                "attention rows)"
+                if m["recognition_rate"] < thesis("sec6_3_2_recognition.mixed")
+                else ""
+            )
         ),
         "attend.pointed": "the caregiver judges the arm line, as the thesis's subjects did",
         "attend.delay_mean": "from the rendered head poses' velocity curve, as §6.3.1 reads it",
