@@ -39,12 +39,16 @@ def run(ctx: Context) -> Outcome:
     notes = {
         "attend.recognition": (
             f"{setting}; every frame rendered (320x240 foveal), the point made by the motors"
+            + (
+                "; below the thesis: the caregivers' heads turn little or not at all toward objects within "
+                "their eye-only range, and the 2-s sample often finds a head already turning back (see the "
+                "attention rows)"
+                if m["recognition_rate"] < thesis("sec6_3_2_recognition.mixed")
+                else ""
+            )
         ),
         "attend.pointed": "the caregiver judges the arm line, as the thesis's subjects did",
-        "attend.delay_mean": (
-            f"sd {m['delay_sd_s']:.2f} s (thesis {thesis('fig6_7_social_delay.sd_s')}); from the rendered "
-            "head poses' velocity curve"
-        ),
+        "attend.delay_mean": "from the rendered head poses' velocity curve, as §6.3.1 reads it",
         "attend.head_pose": (
             f"{m['frames']} frames, {m['head_pose_found_fraction']:.0%} with every facial feature found"
         ),
