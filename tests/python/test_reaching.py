@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 from nico.body.kinematics import ArmKinematics
 from nico.core import control, vision
+from nico.experiments import comparisons
 from nico.experiments import reach_tests as reach_experiment
 from nico.skills.babbling import BabbleConfig, babble
 from nico.skills.pointing import plan as pointing
@@ -105,7 +106,9 @@ def test_issue_6_numbers_on_rendered_babbling(tmp_path):
     assert m["tests"]["pointing"]["feedback"]["fraction_within_3deg"] == 1.0
     assert m["tests"]["pointing"]["shoulder_estimate_error_mm"] < 15.0
     assert m["reachability_accuracy"] >= 0.9
-    assert m["neck_blind_mean_error_mm"] <= 20.0
+    # §5.1's "about 20mm" by the claim's own rule (neither a bound below nor only "above head fixed")
+    neck_row = next(row for row in comparisons.TABLE if row["id"] == "reaching.neck_blind")
+    assert comparisons.evaluate(neck_row, m).ok, m["neck_blind_mean_error_mm"]
     assert m["neck_feedback_curvature"] > 0.0
     files = reach_experiment.write(result, tmp_path)
     assert all(p.exists() for p in files.values())
@@ -117,3 +120,18 @@ def test_the_reachability_classifier_learns_from_its_own_tries(setup):
     assert 0.3 < result["test_reachable_fraction"] < 0.8  # both classes are there
     assert result["accuracy"] >= 0.85
     assert result["accuracy"] > max(result["test_reachable_fraction"], 1 - result["test_reachable_fraction"])
+
+
+def test_the_knee_over_the_whole_curve_learns_from_samples_too_noisy_for_the_usual_margins():
+    """Neck babbling's samples carry the head's translation: no margin of the usual grid is reached."""
+    arm = ArmKinematics()
+    rng = np.random.default_rng(4)
+    theta = np.array([arm.random_posture_deg(rng) for _ in range(150)])
+    x = np.array([arm(t) for t in theta]) + rng.normal(0.0, 25.0, (150, 3))
+    usual = reaching.train_forward_model(theta, x)
+    model = reaching.train_forward_model(theta, x, margins=None)
+    step = reaching.CURVE_MARGIN_STEP_MM
+    assert model.margins[-1] < model.net.training_curve[0] <= model.margins[-1] + step  # the whole curve
+    assert model.margin_mm > reaching.DEFAULT_MARGINS_MM[-1]
+    # the usual grid's knee lies where only fitting the noise gets: nearly every sample a centre
+    assert model.net.num_centers < usual.net.num_centers // 2

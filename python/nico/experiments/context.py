@@ -36,9 +36,8 @@ class Context:
     def dataset(self, config: BabbleConfig) -> Future:
         """A babbling dataset as a future: ``out/babble/<name>.npz`` if an earlier run saved it, else
         babbled on the executor (submitted once per run; experiments asking for the same config share it)."""
-        kind = "neck" if config.neck else "head_fixed"
-        if config.neck and config.neck_range != BabbleConfig().neck_range:
-            kind += f"_range{config.neck_range:g}"
+        # the neck's range is in the name, so babbling saved at another range is never taken for this one
+        kind = f"neck_range{config.neck_range:g}" if config.neck else "head_fixed"
         name = f"{config.perception}_{config.width}_{kind}_{config.samples}_seed{config.seed}"
         if name not in self._datasets:
             path = self.out / "babble" / f"{name}.npz"

@@ -15,6 +15,7 @@ import numpy as np
 
 from nico.body.kinematics import ArmKinematics
 from nico.core import control, model_selection, vision
+from nico.core.geometry import rotation_matrices
 from nico.experiments import pointing_step, straight_and_curved
 from nico.experiments.figures import pyplot, save_figure
 from nico.experiments.thesis_numbers import thesis
@@ -268,7 +269,8 @@ def _neck_tests(
 ) -> dict:
     """§5.1: f: θarm -> x' = R x (Eq. 5.4) learned with the neck moving; reaching with the head back at its
     start posture, blind and with visual feedback (Eq. 5.5, 1 mm steps as in Fig. 5.4)."""
-    model = reaching.train_forward_model(dataset.theta_deg, dataset.x_start_frame_mm, config.spread)
+    # the whole curve's margins: the ignored head translation keeps the training error above the usual ones
+    model = reaching.train_forward_model(dataset.theta_deg, dataset.x_start_frame_mm, config.spread, None)
     targets, _ = reaching.visible_targets(arm, rig, config.targets, rng)
     blind = [reaching.reach(model.net, arm, t, "f~J~", config.step_size) for t in targets]
     guided = straight_and_curved.feedback_paths(model.net, arm, rig, targets)
@@ -276,9 +278,9 @@ def _neck_tests(
     inputs9 = np.hstack([dataset.theta_deg, np.degrees(dataset.head_rotation)])
     half = len(dataset) // 2
     net6 = reaching.train_forward_model(
-        dataset.theta_deg[:half], dataset.x_start_frame_mm[:half], config.spread
+        dataset.theta_deg[:half], dataset.x_start_frame_mm[:half], config.spread, None
     )
-    net9 = reaching.train_forward_model(inputs9[:half], dataset.x_mm[:half], config.spread)
+    net9 = reaching.train_forward_model(inputs9[:half], dataset.x_mm[:half], config.spread, None)
     rmse6 = np.sqrt(
         np.mean(
             np.sum((net6.net.predict(dataset.theta_deg[half:]) - dataset.truth_start_frame_mm[half:]) ** 2, 1)
@@ -289,9 +291,16 @@ def _neck_tests(
         "metrics": {
             "samples": len(dataset),
             "hidden_units": model.net.num_centers,
+            "margin_mm": model.margin_mm,
             "blind": _summary(reaching.final_errors(arm, blind, targets)),
             "feedback": _summary(np.asarray(guided["errors_mm"])),
             "feedback_curvature_median": float(np.median(guided["curvature"])),
+            # what the model learns against the truth, and the head's ignored translation's share of it
+            "sample_error_mm_mean": _mean_distance(dataset.x_start_frame_mm, dataset.truth_start_frame_mm),
+            "translation_error_mm_mean": _mean_distance(
+                np.einsum("nij,nj->ni", rotation_matrices(dataset.true_head_rotation), dataset.truth_mm),
+                dataset.truth_start_frame_mm,
+            ),
             "gyro_rotation_error_deg_mean": float(
                 np.degrees(np.linalg.norm(dataset.head_rotation - dataset.true_head_rotation, axis=1)).mean()
             ),
@@ -301,6 +310,10 @@ def _neck_tests(
         "guided": guided,
         "targets": targets,
     }
+
+
+def _mean_distance(a: np.ndarray, b: np.ndarray) -> float:
+    return float(np.linalg.norm(a - b, axis=1).mean())
 
 
 def write(result: dict, folder: Path) -> dict[str, Path]:

@@ -18,6 +18,7 @@ from nico.skills.robot_reacher import world_positions
 
 STEP_MM = 1.0  #: Fig. 5.4's step size
 MAX_STEPS = 1000
+ARROWS = 4  #: points of the curved path marked with the correct reaching direction
 
 
 def feedback_paths(net: learning.Rbfn, arm: ArmKinematics, rig: vision.StereoRig, targets) -> dict:
@@ -82,6 +83,13 @@ def figure(head_fixed: dict, neck: dict, arm: ArmKinematics, target: np.ndarray,
         middle.plot(*_chord_offsets(world), "-", color=colour, lw=1.5, label=f"{label}: curvature {c:.3f}")
     start = world_positions(arm, head_fixed["paths"][i][:1])[0] * 1000.0
     goal = world_positions(arm, target[None])[0] * 1000.0
+    # As the thesis marks them: the correct reaching direction (to the target) at points of the curved path
+    curved = world_positions(arm, neck["paths"][i]) * 1000.0
+    marked = curved[np.linspace(0, len(curved) - 1, ARROWS + 2).astype(int)[1:-1]]
+    towards = goal - marked
+    length = 0.15 * np.linalg.norm(goal - start)
+    towards *= length / np.maximum(np.linalg.norm(towards, axis=1, keepdims=True), 1e-9)
+    ax.quiver(*marked.T, *towards.T, color="k", lw=0.8, arrow_length_ratio=0.3)
     ax.plot(*np.array([start, goal]).T, "k:", lw=1)
     ax.scatter(*start, color="k", s=12)
     ax.scatter(*goal, color="k", marker="*", s=60)
@@ -101,5 +109,10 @@ def figure(head_fixed: dict, neck: dict, arm: ArmKinematics, target: np.ndarray,
     right.set_yscale("log")
     count = len(neck["curvature"])
     right.set(ylabel="curvature (max deviation / chord)", title=f"all {count} targets")
-    fig.suptitle(f"Fig. 5.4: feedback reaching at {STEP_MM:g} mm steps, head-fixed and neck-babbled models")
+    c_fixed, c_neck = np.median(head_fixed["curvature"]), np.median(neck["curvature"])
+    fig.suptitle(
+        f"Fig. 5.4: feedback reaching at {STEP_MM:g} mm steps, head-fixed and neck-babbled models\n"
+        f"median curvature {c_fixed:.3f} and {c_neck:.3f}: ratio {c_neck / c_fixed:.1f} "
+        "(arrows: the correct reaching direction)"
+    )
     return save_figure(fig, path)

@@ -52,8 +52,10 @@ class BabbleConfig:
     perception: str = "rendered"  #: "rendered" or "analytic"
     neck: bool = False  #: move the neck joints too (§5.1)
     #: Neck postures are uniform in a window this share of each neck joint's range wide, centred on the start
-    #: posture (0.1: ±5 % of the range).
-    neck_range: float = 0.1
+    #: posture (0.5: ±25 % of the range): §5.1's range, the one at which the hand's position spread is the
+    #: thesis's three times the eye's (Fig. 5.3; derived by nico.experiments.thesis.neck.derive_neck_range,
+    #: and a test checks that this is its result).
+    neck_range: float = 0.5
     scene: str = "reach"
     #: Posture babbling starts from (after calibrating at power-on's "home"): the head looks at the arm's
     #: workspace, the left arm hangs out of view.

@@ -22,6 +22,8 @@ from nico.skills.reaching import itga_protocols as reaching
 
 EYE = "right_eye_peripheral"  #: the camera of Fig. 5.3
 POSTURES = 1000  #: Fig. 5.3's random postures
+RATIO = float(thesis("sec5_1_neck.hand_vs_eye_position_sd_ratio_approx"))  #: Fig. 5.3's hand/eye spread ratio
+DERIVATION_SEED = 53  #: the postures the neck range is derived at; Fig. 5.3's own are drawn anew
 ENLARGEMENT = thesis("sec5_1_neck.fig5_5_neck_range_enlargement")
 STEP_MM = float(thesis("sec5_1_neck.fig5_4_step_size_mm"))
 LARGER_STEPS_MM = (5.0, 10.0)  #: Fig. 5.6's larger steps (the thesis gives no value)
@@ -77,12 +79,33 @@ def spread_mm(points: np.ndarray) -> float:
     return float(np.sqrt(np.sum(np.var(points, axis=0))))
 
 
+def hand_over_eye(neck_range: float, count: int, seed: int) -> float:
+    """Fig. 5.3's measurement: the hand's over the eye's position spread at ``count`` postures drawn with
+    ``seed``."""
+    eye, hand = eye_and_hand_positions(neck_range, count, np.random.default_rng(seed))
+    return spread_mm(hand) / spread_mm(eye)
+
+
+def derive_neck_range(ratio: float = RATIO, count: int = POSTURES, seed: int = DERIVATION_SEED) -> float:
+    """The neck range (share of each neck joint's range, as BabbleConfig.neck_range) at which Fig. 5.3's
+    measurement gives ``ratio``, by bisection to 1e-4. Every range is measured at the same postures (one
+    seed), so the ratio falls smoothly as the range widens: the hand does not move with the neck, the eye
+    does."""
+    low, high = 1e-3, 1.0
+    if not hand_over_eye(high, count, seed) < ratio < hand_over_eye(low, count, seed):
+        raise ValueError(f"no neck range in [{low:g}, {high:g}] gives a hand/eye spread ratio of {ratio:g}")
+    while high - low > 1e-4:
+        middle = 0.5 * (low + high)
+        low, high = (middle, high) if hand_over_eye(middle, count, seed) > ratio else (low, middle)
+    return 0.5 * (low + high)
+
+
 def reach_task(dataset: BabbleDataset, targets: np.ndarray, step_mm: float) -> dict:
     """Learns f~: θarm -> x' (Eq. 5.4) from the neck babbling and reaches every target with visual feedback
     (Eq. 5.5) at ``step_mm``; returns each true hand path's curvature and final error, and the paths [mm]."""
     arm = ArmKinematics()
     rig = vision.peripheral_rig_from_model(int(dataset.config["width"]), int(dataset.config["height"]))
-    model = reaching.train_forward_model(dataset.theta_deg, dataset.x_start_frame_mm)
+    model = reaching.train_forward_model(dataset.theta_deg, dataset.x_start_frame_mm, margins=None)
     feedback = reaching.analytic_feedback(arm, rig)
     results = [
         reaching.reach(model.net, arm, t, "f~J~", step_mm, feedback=feedback, max_steps=MAX_STEPS)
@@ -179,6 +202,8 @@ def run(ctx: Context) -> Outcome:
     folder = ctx.folder("neck")
     rng = np.random.default_rng(ctx.seed + 300)
     normal_range = BabbleConfig().neck_range
+    ctx.status("neck: deriving the neck range from Fig. 5.3's measurement")
+    derived_range = derive_neck_range()
     eye, hand = eye_and_hand_positions(normal_range, POSTURES, rng)
     eye_full, hand_full = eye_and_hand_positions(1.0, POSTURES, rng)
     ratio, ratio_full = spread_mm(hand) / spread_mm(eye), spread_mm(hand_full) / spread_mm(eye_full)
@@ -223,6 +248,8 @@ def run(ctx: Context) -> Outcome:
     normal_c, enlarged_c = c[f"normal_step{STEP_MM:g}"], c[f"enlarged_step{STEP_MM:g}"]
     larger = {s: c[f"normal_step{s:g}"] for s in LARGER_STEPS_MM}
     metrics = {
+        "neck_range": normal_range,
+        "neck_range_derived": derived_range,
         "fig5_3_hand_over_eye_sd": ratio,
         "fig5_3_hand_over_eye_sd_full_neck_range": ratio_full,
         "fig5_3_hand_sd_mm": spread_mm(hand),
@@ -242,10 +269,18 @@ def run(ctx: Context) -> Outcome:
     }
     samples = f"{len(datasets[False])} analytic-perception samples at 320x240 per model, {n} targets"
     notes = {
+        "neck.range": (
+            f"babbling's neck range, {normal_share} of each joint's range about the babbling posture; "
+            f"derived anew here: {derived_range:.4f} (bisection of Fig. 5.3's measurement at {POSTURES} "
+            f"postures of seed {DERIVATION_SEED} for a ratio of {RATIO:g})"
+        ),
         "neck.hand_over_eye": (
-            f"{POSTURES} postures, the neck as babbling draws it ({normal_share} of each joint's range): "
-            f"the eye moves {spread_mm(eye):.1f} mm, the hand {spread_mm(hand):.0f} mm (RMS about the mean); "
-            f"over each neck joint's whole range {ratio_full:.1f}: the thesis's neck range lies between"
+            f"{POSTURES} postures other than the derivation's, the neck as babbling draws it "
+            f"({normal_share} of each joint's range): the eye moves {spread_mm(eye):.1f} mm, the hand "
+            f"{spread_mm(hand):.0f} mm (RMS about the mean)"
+        ),
+        "neck.hand_over_eye_full_range": (
+            f"the eye over each neck joint's whole range moves {spread_mm(eye_full):.1f} mm"
         ),
         "neck.curvature_normal": (
             f"{samples}; largest deviation from the start-end chord over its length, true hand path"

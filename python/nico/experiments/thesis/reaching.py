@@ -90,9 +90,15 @@ def run(ctx: Context) -> Outcome:
             f"{robot['mean_ticks']:.1f} ticks"
         ),
         "reaching.neck_blind": (
-            "the neck babbles within ±5 % of each neck joint's range; the samples are rotated by the "
-            "realistic gyro's integral since the start, whose error grows over the babbling (bias and scale "
-            f"error: {t['neck']['gyro_rotation_error_deg_mean']:.2f}° mean against the true rotation)"
+            f"the neck babbles within ±{neck.config['neck_range'] / 2:.1%} of each neck joint's range "
+            "(Fig. 5.3's hand/eye ratio of 3: the neck experiment); the model's margin by the knee over "
+            f"its whole training curve ({t['neck']['margin_mm']:g} mm, {t['neck']['hidden_units']} "
+            "centres); the samples are rotated by the realistic gyro's integral since the start, whose "
+            "error grows over the babbling (bias and scale error: "
+            f"{t['neck']['gyro_rotation_error_deg_mean']:.2f}° mean against the true rotation). The "
+            f"samples' x' lie {t['neck']['sample_error_mm_mean']:.0f} mm from the true start-frame "
+            f"positions on average, {t['neck']['translation_error_mm_mean']:.0f} mm with the true "
+            "rotation (the ignored translation alone)"
         ),
         "reaching.neck_curvature": (
             "largest distance of the true hand path from its start-end chord over the chord's length, "

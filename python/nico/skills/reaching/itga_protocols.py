@@ -32,14 +32,23 @@ class ForwardModel:
     sizes: np.ndarray | None = None  #: hidden units OLS needs for each (-1: never reached)
 
 
+#: The margin grid's step when it spans the whole training curve [mm].
+CURVE_MARGIN_STEP_MM = 0.5
+
+
 def train_forward_model(
     theta_deg: np.ndarray,
     x_mm: np.ndarray,
     spread: float = 130.0,
-    margins: np.ndarray = DEFAULT_MARGINS_MM,
+    margins: np.ndarray | None = DEFAULT_MARGINS_MM,
     max_centers: int | None = None,
 ) -> ForwardModel:
-    """f̃: θ -> x by OLS with the margin the knee heuristic picks (no ground truth involved)."""
+    """f̃: θ -> x by OLS with the margin the knee heuristic picks (no ground truth involved). ``margins=None``
+    tries every CURVE_MARGIN_STEP_MM up to the bias-only training RMSE: the whole curve, for samples whose
+    noise no margin of DEFAULT_MARGINS_MM reaches (the neck-babbled ones, carrying the head's translation)."""
+    if margins is None:
+        curve = learning.Rbfn.fit_ols(theta_deg, x_mm, spread, 0.0, max_centers=max_centers).training_curve
+        margins = np.arange(CURVE_MARGIN_STEP_MM, curve[0], CURVE_MARGIN_STEP_MM)
     margins = np.asarray(margins, dtype=float)
     sizes = learning.size_margin_curve(theta_deg, x_mm, spread, margins, max_centers=max_centers)
     knee = learning.knee_of_curve(margins, sizes)
