@@ -1,9 +1,11 @@
 """§5.1, Figs. 5.3, 5.5 and 5.6: why the neck-babbled forward model bends the reaching path. Fig. 5.3 puts
 the right eye camera's and the hand's positions at 1000 random arm and neck postures side by side (the
-scene's exact kinematics, nothing rendered); Fig. 5.5 reaches with visual feedback at 1 mm steps with two
-models babbled with the neck moving, within its normal range and within each neck joint's range enlarged
-by 25 %; Fig. 5.6 reaches with the normal-range model at larger steps. Babbling uses the analytic stereo
-perception (no rendering); reaches start at the mid-range posture and are scored on the true hand path."""
+scene's exact kinematics, nothing rendered); the neck's normal range is the one at which their spreads'
+ratio is the thesis's (``derive_neck_range``, BabbleConfig's default). Fig. 5.5 reaches with visual
+feedback at 1 mm steps with two models babbled with the neck moving, within its normal range and within
+each neck joint's range enlarged by 25 %; Fig. 5.6 reaches with the normal-range model at larger steps.
+Babbling uses the analytic stereo perception (no rendering); reaches start at the mid-range posture and are
+scored on the true hand path."""
 
 from __future__ import annotations
 
