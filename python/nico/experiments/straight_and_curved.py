@@ -85,7 +85,9 @@ def figure(head_fixed: dict, neck: dict, arm: ArmKinematics, target: np.ndarray,
     goal = world_positions(arm, target[None])[0] * 1000.0
     # As the thesis marks them: the correct reaching direction (to the target) at points of the curved path
     curved = world_positions(arm, neck["paths"][i]) * 1000.0
-    marked = curved[np.linspace(0, len(curved) - 1, ARROWS + 2).astype(int)[1:-1]]
+    along, _ = _chord_offsets(curved)  # marked at equal shares of the way along the chord
+    shares = np.arange(1, ARROWS + 1) / (ARROWS + 1)
+    marked = curved[[int(np.argmax(along >= share * along[-1])) for share in shares]]
     towards = goal - marked
     length = 0.15 * np.linalg.norm(goal - start)
     towards *= length / np.maximum(np.linalg.norm(towards, axis=1, keepdims=True), 1e-9)
