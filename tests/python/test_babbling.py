@@ -40,12 +40,18 @@ def test_theta_is_what_the_encoders_read_within_joint_ranges(analytic):
     assert np.ptp(analytic.theta_deg, axis=0).min() > 20.0  # every joint babbles
 
 
-def test_rendered_samples_reject_partly_hidden_balls():
-    d = babble(BabbleConfig(samples=12, perception="rendered", seed=4))
+def test_rendered_samples_by_outline_reject_partly_hidden_balls_the_centroid_keeps():
+    d = babble(BabbleConfig(samples=12, perception="rendered", seed=4, ball_method="outline"))
     assert len(d) == 12
-    # Sub-pixel centroids of whole balls: a few mm at most (hidden ones would be off by up to ~30 mm).
+    # Fitted outlines of whole balls: a few mm at most (hidden ones would be off by up to ~30 mm).
     assert d.perception_error_mm.max() < 6.0
     assert np.median(d.perception_error_mm) < 2.5
+    # The thesis's centroid (the default) cannot tell a partly hidden ball: from the same postures it keeps
+    # the samples sooner, and its worst is worse.
+    centroid = babble(BabbleConfig(samples=12, perception="rendered", seed=4))
+    assert centroid.config["ball_method"] == "centroid"
+    assert centroid.stats["attempts"] < d.stats["attempts"]
+    assert centroid.perception_error_mm.max() > d.perception_error_mm.max()
 
 
 def test_neck_babbling_gyro_rotation_matches_the_true_head_rotation():
@@ -101,6 +107,8 @@ def test_bad_configuration_is_refused():
         babble(BabbleConfig(perception="telepathy"))
     with pytest.raises(ValueError, match="width"):
         babble(BabbleConfig(width=300))
+    with pytest.raises(ValueError, match="ball_method"):
+        babble(BabbleConfig(ball_method="hough"))
 
 
 def test_rotation_helpers_are_inverse():

@@ -91,9 +91,10 @@ def test_unknown_variant_is_refused(setup):
 
 @pytest.mark.slow
 def test_issue_6_numbers_on_rendered_babbling(tmp_path):
-    """The thesis-protocol run: 400 rendered samples at 320x240, spread 130, knee margin, 100 targets."""
-    data = babble(BabbleConfig(samples=400, perception="rendered", seed=0))
-    neck = babble(BabbleConfig(samples=400, perception="rendered", neck=True, seed=5))
+    """The thesis-protocol run with the project's improvements (the balls' outlines fitted, pointing aimed):
+    400 rendered samples at 320x240, spread 130, knee margin, 100 targets."""
+    data = babble(BabbleConfig(samples=400, perception="rendered", ball_method="outline", seed=0))
+    neck = babble(BabbleConfig(samples=400, perception="rendered", ball_method="outline", neck=True, seed=5))
     result = reach_experiment.run(data, reach_experiment.ReachConfig(), neck_dataset=neck)
     m = result["metrics"]
     assert m["blind_mean_error_mm"] <= 5.0
@@ -101,8 +102,8 @@ def test_issue_6_numbers_on_rendered_babbling(tmp_path):
     assert m["feedback_640_mean_error_mm"] <= 1.0
     # The issue asks for all 20 within 3 deg. Eq. 5.9 alone left 18/20 here (3-4 deg misses: J~'s direction
     # error at stretched-arm postures); aimed at the shoulder f~ implies, all end within 3 deg.
-    assert m["tests"]["pointing"]["blind"]["fraction_within_3deg"] == 1.0
-    assert m["tests"]["pointing"]["feedback"]["fraction_within_3deg"] == 1.0
+    assert m["tests"]["pointing"]["blind_aimed"]["fraction_within_3deg"] == 1.0
+    assert m["tests"]["pointing"]["feedback_aimed"]["fraction_within_3deg"] == 1.0
     assert m["tests"]["pointing"]["shoulder_estimate_error_mm"] < 15.0
     assert m["reachability_accuracy"] >= 0.9
     assert m["neck_blind_mean_error_mm"] <= 20.0

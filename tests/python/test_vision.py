@@ -127,7 +127,7 @@ def test_images_are_wrapped_not_copied_and_views_work():
 def test_pipeline_locates_rendered_balls_within_the_bound():
     for width, height in ((320, 240), (640, 480)):
         rig = V.peripheral_rig_from_model(width, height)
-        pipe = V.ball_pipeline(rig, V.object_colours_from_model())
+        pipe = V.ball_pipeline(rig, V.object_colours_from_model(), method="outline")
         hand, target = np.array([-20.0, 30.0, 260.0]), np.array([60.0, -20.0, 330.0])
         left, right = _render(
             rig,
@@ -259,12 +259,39 @@ def test_analytic_perception_reports_not_visible():
 def test_a_partly_hidden_ball_is_reported_not_located():
     rig = V.StereoRig.nico_default(320, 240)
     left, right = _render(rig, [V.SphereSpec([10.0, 0.0, 200.0], V.BALL_RADIUS_MM, _rgb8("green"))])
-    assert V.ball_pipeline(rig, min_area_fraction=0.7).locate(left, right, "hand_ball").visible
+    assert (
+        V.ball_pipeline(rig, min_area_fraction=0.7, method="outline").locate(left, right, "hand_ball").visible
+    )
     u = int(round(rig.left.cx + rig.left.fx * 10.0 / 200.0))
     left[:, u:] = (40, 40, 40)  # a dark hand covers the ball's right half in the left view
-    o = V.ball_pipeline(rig, min_area_fraction=0.7).locate(left, right, "hand_ball")
+    o = V.ball_pipeline(rig, min_area_fraction=0.7, method="outline").locate(left, right, "hand_ball")
     assert not o.visible
     assert o.reason.startswith("left: partly hidden (")
-    assert V.ball_pipeline(rig).locate(left, right, "hand_ball").visible  # the check is off by default
+    assert V.ball_pipeline(rig, method="outline").locate(left, right, "hand_ball").visible  # off by default
+    # The thesis's centroid has no model of the ball's image to tell: it locates the half ball anyway.
+    assert V.ball_pipeline(rig, min_area_fraction=0.7).locate(left, right, "hand_ball").visible
     with pytest.raises(V.VisionError, match="min_area_fraction"):
-        V.ball_pipeline(rig, min_area_fraction=1.5)
+        V.ball_pipeline(rig, min_area_fraction=1.5, method="outline")
+
+
+def test_the_centroid_is_the_blobs_and_a_hidden_rim_pulls_it_but_not_the_outline():
+    rig = V.StereoRig.nico_default(320, 240)
+    truth = np.array([10.0, 0.0, 200.0])
+    left, right = _render(rig, [V.SphereSpec(truth, V.BALL_RADIUS_MM, _rgb8("green"))])
+    radius_px = rig.left.fx * V.BALL_RADIUS_MM / truth[2]
+    u = int(round(rig.left.cx + rig.left.fx * truth[0] / truth[2] + 0.5 * radius_px))
+    left[:, u:] = (40, 40, 40)  # a dark hand covers the ball's right rim in the left view
+    centroid = V.ball_pipeline(rig).locate(left, right, "hand_ball")
+    assert centroid.visible, centroid.reason
+    # "centroid" (the default) triangulates the two blobs' centroids as they are
+    plain = V.triangulate_pixels(
+        rig, centroid.left.centroid_px, centroid.right.centroid_px, V.PixelDomain.CORRECTED
+    )
+    np.testing.assert_allclose(centroid.position_mm, plain.position_mm, atol=1e-9)
+    outline = V.ball_pipeline(rig, method="outline").locate(left, right, "hand_ball")
+    centroid_error = np.linalg.norm(centroid.position_mm - truth)
+    outline_error = np.linalg.norm(outline.position_mm - truth)
+    assert centroid_error > 5.0  # the cut blob's centroid lies off the ball's centre in the left view
+    assert outline_error < 0.2 * centroid_error
+    with pytest.raises(V.VisionError, match="ball method"):
+        V.ball_pipeline(rig, method="hough")

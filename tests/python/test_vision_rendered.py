@@ -74,7 +74,7 @@ def visible_ball_views(world, renderer, count, width, height, seed=11):
 
 
 def triangulation_errors(world, renderer, rig, count, width, height):
-    pipeline = vision.ball_pipeline(rig)
+    pipeline = vision.ball_pipeline(rig, method="outline")
     errors, bounds, invisible = [], [], []
     for truth, left, right in visible_ball_views(world, renderer, count, width, height):
         o = pipeline.locate(left, right, "hand_ball")

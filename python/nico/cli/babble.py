@@ -4,7 +4,14 @@ from __future__ import annotations
 
 import dataclasses
 
-from nico.cli.common import CAMERA_YAML_HELP, PERCEPTION_HELP, babble_config, emit_json, run_babbling
+from nico.cli.common import (
+    BALL_METHOD_HELP,
+    CAMERA_YAML_HELP,
+    PERCEPTION_HELP,
+    babble_config,
+    emit_json,
+    run_babbling,
+)
 from nico.cli.config import configured, option, record
 from nico.experiments.run_folder import RunFolder
 from nico.skills.babbling import BabbleConfig
@@ -18,6 +25,7 @@ class BabbleRun:
     seed: int = option(DEFAULTS.seed, "Seed of the postures and of the simulated robot.")
     width: int = option(DEFAULTS.width, "Camera width [px]: 80, 160, 320 or 640 (4:3).")
     perception: str = option(DEFAULTS.perception, PERCEPTION_HELP)
+    ball_method: str = option(DEFAULTS.ball_method, BALL_METHOD_HELP)
     neck: bool = option(DEFAULTS.neck, "Move the neck too; the gyro-integrated head rotation is recorded.")
     camera_yaml: str | None = option(DEFAULTS.camera_yaml, CAMERA_YAML_HELP)
 
@@ -31,7 +39,9 @@ def babble(run: BabbleRun, out: str | None, as_json: bool) -> None:
     inside), config.json and metrics.json to the run folder."""
     from rich.console import Console
 
-    config = babble_config(run.samples, run.seed, run.width, run.perception, run.neck, run.camera_yaml)
+    config = babble_config(
+        run.samples, run.seed, run.width, run.perception, run.neck, run.camera_yaml, run.ball_method
+    )
     folder = RunFolder.create("babble", out)
     folder.write_config(record("babble", run))
     console = Console(stderr=as_json)

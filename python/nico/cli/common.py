@@ -15,6 +15,10 @@ def emit_json(metrics: dict) -> None:
 PERCEPTION_HELP = (
     "rendered: simulator images through the lens and nico.core.vision; analytic: the true centre quantised."
 )
+BALL_METHOD_HELP = (
+    "How the balls are located in rendered images: centroid (the colour blob's centroid, the thesis's) or "
+    "outline (the ball's outline fitted to the blob's edge, beyond the thesis)."
+)
 CAMERA_YAML_HELP = (
     "The robot's stereo calibration (stereo.yaml of nico calibrate-cameras or nico develop's cameras stage) "
     "that all its perception uses; default: the simulator's true cameras."
@@ -43,11 +47,34 @@ def run_babbling(config, console, label: str):
         )
 
 
-def babble_config(samples: int, seed: int, width: int, perception: str, neck: bool, camera_yaml: str | None):
+def check_ball_method(method: str) -> None:
+    """A clear error for a ball method that is not one of vision.BALL_METHODS."""
+    from nico.core import vision
+
+    if method not in vision.BALL_METHODS:
+        methods = ", ".join(vision.BALL_METHODS)
+        raise typer.BadParameter(f"--ball-method must be one of {methods}, got '{method}'")
+
+
+def babble_config(
+    samples: int,
+    seed: int,
+    width: int,
+    perception: str,
+    neck: bool,
+    camera_yaml: str | None,
+    ball_method: str = "centroid",
+):
     from nico.skills.babbling import BabbleConfig
 
     config = BabbleConfig(
-        samples=samples, seed=seed, width=width, perception=perception, neck=neck, camera_yaml=camera_yaml
+        samples=samples,
+        seed=seed,
+        width=width,
+        perception=perception,
+        neck=neck,
+        camera_yaml=camera_yaml,
+        ball_method=ball_method,
     )
     try:
         config.validate()

@@ -7,7 +7,7 @@ import time
 
 import typer
 
-from nico.cli.common import emit_json
+from nico.cli.common import BALL_METHOD_HELP, check_ball_method, emit_json
 from nico.cli.config import configured, option, record
 from nico.experiments.develop import STAGES, DevelopConfig
 from nico.experiments.run_folder import RunFolder
@@ -26,6 +26,7 @@ class DevelopRun:
         "Record short MP4 clips (babbling, a blind and a feedback reach, pointing, a joint-attention "
         "episode) into the stage folders; report.html shows them.",
     )
+    ball_method: str = option(DEFAULTS.ball_method, BALL_METHOD_HELP)
     from_stage: str = option(
         STAGES[0], f"Resume at this stage of --out's run: {', '.join(STAGES)}.", "--from"
     )
@@ -51,7 +52,8 @@ def develop(run: DevelopRun, out: str | None, as_json: bool) -> None:
         raise typer.BadParameter("--from needs --out: the folder of the run to resume")
     console = Console(stderr=as_json)
     folder = RunFolder.create("develop", out)
-    config = DevelopConfig(seed=run.seed, quick=run.quick, video=run.video)
+    check_ball_method(run.ball_method)
+    config = DevelopConfig(seed=run.seed, quick=run.quick, video=run.video, ball_method=run.ball_method)
     folder.write_config(record("develop", run) | {"used": config.effective()})
     start = time.perf_counter()
     with console.status("starting") as status:

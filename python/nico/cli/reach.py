@@ -4,7 +4,14 @@ from __future__ import annotations
 
 import dataclasses
 
-from nico.cli.common import CAMERA_YAML_HELP, PERCEPTION_HELP, babble_config, dataset_or_babble, emit_json
+from nico.cli.common import (
+    BALL_METHOD_HELP,
+    CAMERA_YAML_HELP,
+    PERCEPTION_HELP,
+    babble_config,
+    dataset_or_babble,
+    emit_json,
+)
 from nico.cli.config import configured, option, record
 from nico.experiments.reach_tests import ReachConfig
 from nico.experiments.run_folder import RunFolder
@@ -27,6 +34,7 @@ class ReachRun:
     seed: int = option(BABBLING.seed, "Seed of babbling (the neck run uses seed + 1).")
     width: int = option(BABBLING.width, "Babbling camera width [px].")
     perception: str = option(BABBLING.perception, PERCEPTION_HELP)
+    ball_method: str = option(BABBLING.ball_method, BALL_METHOD_HELP)
     targets: int = option(REACHING.targets, "Reachable targets per test.")
     pointing_targets: int = option(REACHING.pointing_targets, "Out-of-reach targets for pointing.")
     target_seed: int = option(REACHING.seed, "Seed of the targets.")
@@ -50,13 +58,13 @@ def reach(run: ReachRun, out: str | None, as_json: bool) -> None:
 
     console = Console(stderr=as_json)
     folder = RunFolder.create("reach", out)
-    babbling = babble_config(run.samples, run.seed, run.width, run.perception, False, None)
+    babbling = babble_config(run.samples, run.seed, run.width, run.perception, False, None, run.ball_method)
     base = dataset_or_babble(run.dataset, babbling, console, "babbling, head fixed")
     neck_data = None
     if run.neck:
         neck_data = dataset_or_babble(
             run.neck_dataset,
-            babble_config(run.samples, run.seed + 1, run.width, run.perception, True, None),
+            babble_config(run.samples, run.seed + 1, run.width, run.perception, True, None, run.ball_method),
             console,
             "babbling with the neck",
         )
@@ -69,7 +77,8 @@ def reach(run: ReachRun, out: str | None, as_json: bool) -> None:
         if run.video:
             status.update("recording a blind and a feedback reach")
             net = result["model"].net
-            videos.reaching(videos.Videos(folder.path), babbling, net, RobotReachConfig(), run.target_seed)
+            shown = RobotReachConfig(ball_method=run.ball_method)
+            videos.reaching(videos.Videos(folder.path), babbling, net, shown, run.target_seed)
     files = reach_tests.write(result, folder.path)
     m = result["metrics"]
     folder.write_metrics(m)
@@ -100,7 +109,8 @@ def reach(run: ReachRun, out: str | None, as_json: bool) -> None:
         f"forward model: {m['hidden_units']} units, knee margin {m['margin_mm']:g} mm "
         f"(thesis: {thesis('sec4_3_physical.hidden_units_approx')}); "
         f"pointing angle max {p['blind']['max_deg']:.2f} deg blind, "
-        f"{p['feedback']['max_deg']:.2f} deg with feedback"
+        f"{p['feedback']['max_deg']:.2f} deg with feedback (Eq. 5.9); aimed "
+        f"{p['blind_aimed']['max_deg']:.2f} deg blind, {p['feedback_aimed']['max_deg']:.2f} deg with feedback"
     )
     console.print(f"wrote {folder}")
     if as_json:
@@ -114,6 +124,7 @@ class PointRun:
     seed: int = option(BABBLING.seed, "Seed of babbling and of the robot.")
     width: int = option(BABBLING.width, "Babbling camera width [px].")
     perception: str = option(BABBLING.perception, PERCEPTION_HELP)
+    ball_method: str = option(BABBLING.ball_method, BALL_METHOD_HELP)
     targets: int = option(20, "Out-of-reach targets the robot points at.")
     target_seed: int = option(1, "Seed of the targets.")
     spread: float = option(REACHING.spread, "RBF spread [deg].")
@@ -140,11 +151,14 @@ def point(run: PointRun, out: str | None, as_json: bool) -> None:
 
     console = Console(stderr=as_json)
     folder = RunFolder.create("point", out)
-    config = babble_config(run.samples, run.seed, run.width, run.perception, False, run.camera_yaml)
+    config = babble_config(
+        run.samples, run.seed, run.width, run.perception, False, run.camera_yaml, run.ball_method
+    )
     data = dataset_or_babble(run.dataset, config, console, "babbling, head fixed")
     start = time.perf_counter()
     model = reaching.train_forward_model(data.theta_deg, data.x_mm, run.spread)
-    reacher = RobotReacher(ready_robot(config), model.net, RobotReachConfig(camera_yaml=run.camera_yaml))
+    robot_config = RobotReachConfig(camera_yaml=run.camera_yaml, ball_method=run.ball_method)
+    reacher = RobotReacher(ready_robot(config), model.net, robot_config)
     folder.write_config(record("point", run) | {"babbling": data.config, "robot": reacher.config})
     with console.status("pointing") as status:
         result = point_on_robot(

@@ -75,6 +75,7 @@ __all__ = [
     "NICO_PERIPHERAL_FOVY_DEG",
     "RESOLUTIONS",
     "height_of",
+    "BALL_METHODS",
     "BALL_RADIUS_MM",
     "AnalyticObservation",
     "AnalyticOptions",
@@ -129,6 +130,10 @@ __all__ = [
 RESOLUTIONS: tuple[tuple[int, int], ...] = ((80, 60), (160, 120), (320, 240), (640, 480))
 #: Radius of the phi 19.05 mm end-effector and target balls [mm].
 BALL_RADIUS_MM = 19.05 / 2
+#: How ``ball_pipeline`` locates a ball's image: "centroid", the colour blob's centroid (the thesis's, §4.2.1:
+#: "The projection ... on each camera image plane is replaced by its centroid"), or "outline", the sphere's
+#: predicted outline fitted to the blob's edge (beyond the thesis).
+BALL_METHODS = ("centroid", "outline")
 
 # Geom names in the model files -> object names of the vision defaults.
 _GEOM_OBJECTS = {"right_hand_ball": "hand_ball", "left_hand_ball": "hand_ball", "target_ball": "target_ball"}
@@ -234,19 +239,27 @@ def ball_pipeline(
     interpolation: Interpolation = Interpolation.INTEGER_PART,
     correct_whole_frame: bool = False,
     min_area_fraction: float = 0.0,
+    method: str = "centroid",
 ) -> StereoPipeline:
-    """A pipeline for the phi 19.05 mm balls: each ball's image is located by fitting the sphere's predicted
-    outline (perspective included) to the blob's edge, so a rim hidden by the hand does not pull it away as it
-    does the blob centroid (the fallback where the fit fails).
+    """A pipeline for the phi 19.05 mm balls, locating each ball's image by ``method`` (``BALL_METHODS``):
+
+    - "centroid" (the thesis's): the blob's centroid is triangulated as it is, so a rim hidden by the hand
+      pulls it away from the ball's centre, and so does the perspective offset of the sphere's image.
+    - "outline" (beyond the thesis): the sphere's predicted outline (perspective included) is fitted to the
+      blob's edge, so a hidden rim does not pull it away (the centroid, corrected for the perspective
+      offset, is the fallback where the fit fails).
 
     ``min_area_fraction`` > 0 reports a ball partly hidden (e.g. behind the hand) when its blob covers less
-    than that fraction of a whole ball's image: its centroid would be biased.
+    than that fraction of a whole ball's image — with "outline" only: the thesis's centroid has no model of
+    the ball's image to tell, and keeps a partly hidden ball's centroid.
     """
+    if method not in BALL_METHODS:
+        raise VisionError(f"ball method must be one of {BALL_METHODS}, got '{method}'")
     config = StereoPipelineConfig(
         interpolation=interpolation,
         correct_whole_frame=correct_whole_frame,
-        sphere_radius_mm=BALL_RADIUS_MM,
-        min_area_fraction=min_area_fraction,
+        sphere_radius_mm=BALL_RADIUS_MM if method == "outline" else 0.0,
+        min_area_fraction=min_area_fraction if method == "outline" else 0.0,
     )
     return StereoPipeline(rig, list(objects) if objects is not None else None, config)
 

@@ -70,7 +70,7 @@ class NicoReachEnv(gym.Env):
         self.tolerance_mm, self.render_mode = float(tolerance_mm), render_mode
         self.size = (width, vision.height_of(width))
         self.rig = vision.robot_rig(width, camera_yaml)
-        self.pipeline = vision.ball_pipeline(self.rig, min_area_fraction=0.7)
+        self.pipeline = vision.ball_pipeline(self.rig, min_area_fraction=0.7, method="outline")
         self.arm = ArmKinematics()
         self.limits_rad = np.radians(self.arm.limits_deg)
         self.robot: Robot | None = None

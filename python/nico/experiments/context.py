@@ -39,7 +39,8 @@ class Context:
         kind = "neck" if config.neck else "head_fixed"
         if config.neck and config.neck_range != BabbleConfig().neck_range:
             kind += f"_range{config.neck_range:g}"
-        name = f"{config.perception}_{config.width}_{kind}_{config.samples}_seed{config.seed}"
+        perception = config.perception + (f"_{config.ball_method}" if config.perception == "rendered" else "")
+        name = f"{perception}_{config.width}_{kind}_{config.samples}_seed{config.seed}"
         if name not in self._datasets:
             path = self.out / "babble" / f"{name}.npz"
             if path.is_file():

@@ -45,6 +45,9 @@ class DevelopConfig:
     stereo_views: int = 15
     targets: int = 100
     pointing_targets: int = 20
+    #: How babbling and the robot locate the balls (vision.BALL_METHODS). The development is the product, so
+    #: it keeps the project's outline fit; "centroid" is the thesis's (nico experiment's reproduction rows).
+    ball_method: str = "outline"
     video: bool = (
         True  #: short clips of babbling, reaching, pointing and joint attention (experiments.videos)
     )
@@ -113,7 +116,10 @@ class Development:
 
     def _babble_config(self) -> BabbleConfig:
         return BabbleConfig(
-            samples=self.config.samples, seed=self.config.seed, camera_yaml=self._calibration()
+            samples=self.config.samples,
+            seed=self.config.seed,
+            camera_yaml=self._calibration(),
+            ball_method=self.config.ball_method,
         )
 
     def _power_on(self):
@@ -235,7 +241,7 @@ class Development:
         return RobotReacher(self.robot, self._forward_model().net, self._robot_config())
 
     def _robot_config(self) -> RobotReachConfig:
-        return RobotReachConfig(camera_yaml=self._calibration())
+        return RobotReachConfig(camera_yaml=self._calibration(), ball_method=self.config.ball_method)
 
     def _reach_on_robot(self, config: reach_experiment.ReachConfig) -> dict:
         """§4.3 on the simulated robot: motors follow the ReachController, cameras see target and hand."""

@@ -94,8 +94,9 @@ def reach_tests(
 
 
 def pointing_tests(model: reaching.ForwardModel, config: ReachConfig) -> tuple[dict, dict]:
-    """§5.2: the final angle to the shoulder-target line at out-of-reach targets, blind and with feedback
-    (aimed with the shoulder estimated from f̃), and blind as Eq. 5.9 has it ("blind_unaimed")."""
+    """§5.2: the final angle to the shoulder-target line at out-of-reach targets, blind and with feedback as
+    Eq. 5.9 has it, and beyond the thesis both aimed at the line from the shoulder estimated from f̃
+    ("blind_aimed", "feedback_aimed")."""
     arm = ArmKinematics()
     fine_rig = vision.peripheral_rig_from_model(config.feedback_width)
     far = pointing_plan.pointing_targets(
@@ -104,9 +105,10 @@ def pointing_tests(model: reaching.ForwardModel, config: ReachConfig) -> tuple[d
     shoulder = pointing_plan.shoulder_estimate(model.net)
     pointing, paths = {}, {}
     runs = (
-        ("blind", None, True),
-        ("feedback", reaching.analytic_feedback(arm, fine_rig), True),
-        ("blind_unaimed", None, False),
+        ("blind", None, False),
+        ("feedback", reaching.analytic_feedback(arm, fine_rig), False),
+        ("blind_aimed", None, True),
+        ("feedback_aimed", reaching.analytic_feedback(arm, fine_rig), True),
     )
     for name, feedback, aim in runs:
         options = {"shoulder_estimate": shoulder} if aim else {}
@@ -208,17 +210,29 @@ def run(
     }
 
 
-def cross_validated_blind(dataset: BabbleDataset, width: int, config: ReachConfig) -> dict:
-    """Beyond the thesis: blind ITGA(f~, J~) as in Fig. 4.8, on a forward model with every centre and its
-    spread and ridge chosen by 5-fold cross-validation on the babbling samples (nico.core.model_selection)."""
-    cv = model_selection.fit_cross_validated(dataset.theta_deg, dataset.x_mm)
+def blind(net, width: int, config: ReachConfig) -> dict:
+    """Blind ITGA(f~, J~) as in Fig. 4.8 on ``net``, at reach_tests' targets."""
     arm = ArmKinematics()
     rig = vision.peripheral_rig_from_model(width)
     targets, _ = reaching.visible_targets(arm, rig, config.targets, np.random.default_rng(config.seed))
     steps = config.max_steps(config.step_size)
-    results = [reaching.reach(cv.net, arm, t, "f~J~", config.step_size, max_steps=steps) for t in targets]
+    results = [reaching.reach(net, arm, t, "f~J~", config.step_size, max_steps=steps) for t in targets]
+    return _summary(reaching.final_errors(arm, results, targets))
+
+
+def knee_model_blind(dataset: BabbleDataset, width: int, config: ReachConfig) -> dict:
+    """Blind ITGA(f~, J~) as in Fig. 4.8 on the knee-margin forward model of another babbling ``dataset``
+    (e.g. one whose balls were located by another method), with that model's numbers."""
+    model = reaching.train_forward_model(dataset.theta_deg, dataset.x_mm, config.spread)
+    return {**blind(model.net, width, config), **model_metrics(model, dataset)}
+
+
+def cross_validated_blind(dataset: BabbleDataset, width: int, config: ReachConfig) -> dict:
+    """Beyond the thesis: blind ITGA(f~, J~) as in Fig. 4.8, on a forward model with every centre and its
+    spread and ridge chosen by 5-fold cross-validation on the babbling samples (nico.core.model_selection)."""
+    cv = model_selection.fit_cross_validated(dataset.theta_deg, dataset.x_mm)
     return {
-        **_summary(reaching.final_errors(arm, results, targets)),
+        **blind(cv.net, width, config),
         "hidden_units": cv.net.num_centers,
         "spread": cv.spread,
         "ridge": cv.ridge,
@@ -252,6 +266,8 @@ def headline_metrics(tests: dict, config: ReachConfig) -> dict:
         out["pointing_max_angle_deg"] = tests["pointing"]["blind"]["max_deg"]
         out["pointing_feedback_max_angle_deg"] = tests["pointing"]["feedback"]["max_deg"]
         out["pointing_fraction_within_3deg"] = tests["pointing"]["blind"]["fraction_within_3deg"]
+        out["pointing_aimed_max_angle_deg"] = tests["pointing"]["blind_aimed"]["max_deg"]
+        out["pointing_aimed_fraction_within_3deg"] = tests["pointing"]["blind_aimed"]["fraction_within_3deg"]
         out["adult_pointing_mean_forearm_angle_deg"] = tests["pointing"]["adult"]["mean_deg"]
         out["adult_pointing_median_steps"] = tests["pointing"]["adult"]["median_steps"]
     if "reachability" in tests:
@@ -350,7 +366,7 @@ def pointing_figure(paths: dict, shoulder: np.ndarray, path: Path) -> Path:
     movement, aimed and as Eq. 5.9 has it, and the first movement's hand path about that line."""
     plt = pyplot()
     fig, (ax_angle, ax_path) = plt.subplots(1, 2, figsize=(10, 3.8))
-    styles = {"blind_unaimed": ("0.55", "Eq. 5.9"), "blind": ("C0", "aimed at the shoulder f~ implies")}
+    styles = {"blind": ("0.55", "Eq. 5.9"), "blind_aimed": ("C0", "aimed at the shoulder f~ implies")}
     for name, (color, label) in styles.items():
         for i, (hand, target) in enumerate(paths[name]):
             angles = [control.pointing_angle(shoulder, h, target) for h in hand]

@@ -34,10 +34,14 @@ def reaches(reacher: RobotReacher, world_targets: np.ndarray, progress=lambda k:
     return out
 
 
-def reach_task(model_path: str, world_targets: np.ndarray, seed: int, camera_yaml: str | None) -> list[dict]:
-    """One worker's share: a robot powered on with ``seed`` and calibrated, reaching each target."""
+def reach_task(
+    model_path: str, world_targets: np.ndarray, seed: int, camera_yaml: str | None, ball_method: str
+) -> list[dict]:
+    """One worker's share: a robot powered on with ``seed`` and calibrated, reaching each target, the balls
+    located by ``ball_method``."""
     robot = ready_robot(BabbleConfig(seed=seed, camera_yaml=camera_yaml))
-    reacher = RobotReacher(robot, Rbfn.load(model_path), RobotReachConfig(camera_yaml=camera_yaml))
+    config = RobotReachConfig(camera_yaml=camera_yaml, ball_method=ball_method)
+    reacher = RobotReacher(robot, Rbfn.load(model_path), config)
     return reaches(reacher, world_targets)
 
 
@@ -60,9 +64,24 @@ def summary(results: list[dict], sim_s: float | None = None) -> dict:
 
 
 def run(
-    model_path: str, count: int, seed: int, executor, workers: int = 2, camera_yaml: str | None = None
-) -> dict:
-    """``count`` targets (``targets``) in ``workers`` shares through ``executor``; ``summary`` of them all."""
+    model_path: str,
+    count: int,
+    seed: int,
+    executor,
+    workers: int = 2,
+    camera_yaml: str | None = None,
+    ball_methods: tuple[str, ...] = ("centroid",),
+) -> dict[str, dict]:
+    """``count`` targets (``targets``) in ``workers`` shares through ``executor``, once per ball method (the
+    same targets and robots); per method, ``summary`` of them all."""
     shares = np.array_split(targets(count, seed), workers)
-    calls = [(reach_task, (model_path, share, seed + k, camera_yaml)) for k, share in enumerate(shares)]
-    return summary([r for share in run_tasks(executor, calls) for r in share])
+    calls = [
+        (reach_task, (model_path, share, seed + k, camera_yaml, method))
+        for method in ball_methods
+        for k, share in enumerate(shares)
+    ]
+    done = run_tasks(executor, calls)
+    return {
+        method: summary([r for share in done[i * workers : (i + 1) * workers] for r in share])
+        for i, method in enumerate(ball_methods)
+    }

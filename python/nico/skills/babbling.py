@@ -5,7 +5,8 @@ Each sample holds what the robot knows: θ [deg] from its calibrated encoders, t
 position x [mm] in the current eye frame, and the head rotation since the start integrated from the
 gyro [rotation vector, rad]. Ground truth (the ball in the current and in the start eye frame) rides
 along for evaluation only. Perception is either the rendered-image path (simulator images through the
-lens, then ``nico.core.vision``'s pipeline) or the analytic mode (the true centre projected, quantised and
+lens, then ``nico.core.vision``'s pipeline, the ball located by its blob's centroid as in the thesis or by
+its fitted outline) or the analytic mode (the true centre projected, quantised and
 triangulated: the thesis's "stereo perception error").
 """
 
@@ -65,8 +66,11 @@ class BabbleConfig:
     #: A gyro without noise, bias or scale error (the truth); else the ADXRS150 (models/nico/README.md).
     ideal_gyro: bool = False
     camera_yaml: str | None = None  #: stereo calibration (nico calibrate-cameras); default: the model's
-    #: Rendered mode: a ball whose blob covers less of a whole ball's image than this is partly hidden
-    #: behind the hand and not used (its centroid would be off by up to ~30 mm).
+    #: Rendered mode: how the ball's image is located (vision.BALL_METHODS): the thesis's blob centroid, or
+    #: beyond the thesis its fitted outline.
+    ball_method: str = "centroid"
+    #: Rendered mode, "outline" only (the centroid has no model of the ball's image): a ball whose blob covers
+    #: less of a whole ball's image than this is partly hidden behind the hand and not used.
     min_area_fraction: float = 0.7
 
     @property
@@ -80,6 +84,8 @@ class BabbleConfig:
             raise ValueError(f"perception must be one of {PERCEPTION_MODES}, got '{self.perception}'")
         if (self.width, self.height) not in vision.RESOLUTIONS:
             raise ValueError(f"width must be one of {[w for w, _ in vision.RESOLUTIONS]}, got {self.width}")
+        if self.ball_method not in vision.BALL_METHODS:
+            raise ValueError(f"ball_method must be one of {vision.BALL_METHODS}, got '{self.ball_method}'")
         if not 0.0 <= self.neck_range <= 1.0:
             raise ValueError(f"neck_range must be in [0, 1], got {self.neck_range}")
 
@@ -182,8 +188,9 @@ class Babbler:
         self.world = self.robot.sim.world
         self.rig = vision.robot_rig(config.width, config.camera_yaml)
         self.renderer = sim.CameraRenderer(self.world) if config.perception == "rendered" else None
+        hidden = config.min_area_fraction
         self.pipeline = (
-            vision.ball_pipeline(self.rig, min_area_fraction=config.min_area_fraction)
+            vision.ball_pipeline(self.rig, method=config.ball_method, min_area_fraction=hidden)
             if self.renderer
             else None
         )

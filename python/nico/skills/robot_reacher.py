@@ -54,6 +54,9 @@ class RobotReachConfig:
     tolerance_mm: float = 0.0
     max_point_ticks: int = 400  #: pointing's step cap (10 mm steps; the shoulder-only phase is slow)
     camera_yaml: str | None = None  #: the robot's stereo calibration it perceives with; default: the model's
+    #: How the balls' images are located (vision.BALL_METHODS): the thesis's blob centroid, or beyond the
+    #: thesis their fitted outlines (which also tell a hand ball partly hidden, and drop that sighting).
+    ball_method: str = "centroid"
     #: While the hand is hidden in the fine phase (near arrival the target ball covers it), x~ is where it was
     #: last seen moved on by f~'s prediction since, instead of f~(θ~) with all of the model's error.
     dead_reckoning: bool = True
@@ -87,7 +90,11 @@ class RobotReacher:
         self.eye_in_imu = eye_in_imu(robot)
         self.neck_reference_deg = self.gyro.neck_deg()  # the head now (babble posture): the model's frame
         self.pipelines = {
-            w: vision.ball_pipeline(vision.robot_rig(w, self.config.camera_yaml), min_area_fraction=0.7)
+            w: vision.ball_pipeline(
+                vision.robot_rig(w, self.config.camera_yaml),
+                min_area_fraction=0.7,
+                method=self.config.ball_method,
+            )
             for w in (self.config.coarse_width, self.config.fine_width)
         }
 

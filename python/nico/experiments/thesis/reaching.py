@@ -6,6 +6,7 @@ out-of-reach targets (Fig. 5.9) with the reachable-or-not classifier."""
 
 from __future__ import annotations
 
+from nico.core import vision
 from nico.experiments import reach_tests as reach_experiment
 from nico.experiments import robot_reach
 from nico.experiments.path_shape import paired_note
@@ -13,14 +14,19 @@ from nico.experiments.thesis import Context, Outcome
 from nico.skills.babbling import BabbleConfig
 
 
-def babble_config(ctx: Context, neck: bool) -> BabbleConfig:
+def babble_config(ctx: Context, neck: bool, ball_method: str = "centroid") -> BabbleConfig:
+    """The robot's babbling: rendered (analytic in a quick run), the balls located by ``ball_method``."""
     perception, samples = ("analytic", 150) if ctx.quick else ("rendered", 400)
-    return BabbleConfig(samples=samples, seed=ctx.seed + int(neck), perception=perception, neck=neck)
+    return BabbleConfig(
+        samples=samples, seed=ctx.seed + int(neck), perception=perception, neck=neck, ball_method=ball_method
+    )
 
 
 def prefetch(ctx: Context) -> None:
     ctx.dataset(babble_config(ctx, False))
     ctx.dataset(babble_config(ctx, True))
+    if not ctx.quick:  # analytic babbling locates no ball image: the methods differ only when rendered
+        ctx.dataset(babble_config(ctx, False, "outline"))
 
 
 def headline(metrics: dict) -> dict:
@@ -55,24 +61,36 @@ def run(ctx: Context) -> Outcome:
     files = reach_experiment.write(result, ctx.folder("reaching"))
     m = result["metrics"]
     t = m["tests"]
-    ctx.status(f"reaching: §4.3 on the robot, {config.targets} targets")
-    t["on_robot"] = robot = robot_reach.run(
-        str(files["model"]), config.targets, config.seed + 4, ctx.executor
+    if not ctx.quick:
+        ctx.status("reaching: blind on the model of the babbling that fitted the balls' outlines")
+        outline = ctx.dataset(babble_config(ctx, False, "outline")).result()
+        t["outline_babbling"] = reach_experiment.knee_model_blind(outline, int(base.config["width"]), config)
+    ctx.status(f"reaching: §4.3 on the robot, {config.targets} targets, by blob centroid and by outline")
+    on_robot = robot_reach.run(
+        str(files["model"]), config.targets, config.seed + 4, ctx.executor, ball_methods=vision.BALL_METHODS
     )
+    t["on_robot"], t["on_robot_outline"] = robot, robot_outline = on_robot["centroid"], on_robot["outline"]
     m["robot_feedback_mean_mm"] = robot["mean_mm"]
     m["robot_feedback_p95_mm"] = robot["p95_mm"]
+    m["robot_feedback_outline_mean_mm"] = robot_outline["mean_mm"]
     blind = t[f"f~J~_step{config.step_size:g}"]
     cv = t["cross_validated_model"]
     pointing = t["pointing"]["blind"]
     fig54, steps = t["fig5_4"], t["pointing_step"]
     fixed, adaptive = steps["fixed"], steps["adaptive"]
-    unaimed = t["pointing"]["blind_unaimed"]
-    babbling = f"{len(base)} samples, {base.config['perception']} perception at {base.config['width']} px"
+    aimed = t["pointing"]["blind_aimed"]
+    outline_blind = t.get("outline_babbling")
+    c = base.config
+    located = " (blob centroids)" if c["perception"] == "rendered" else ""
+    babbling = f"{len(base)} samples, {c['perception']} perception{located} at {c['width']} px"
     notes = {
         "reaching.hidden_units": f"{babbling}; knee margin {m['margin_mm']:.2f} mm, spread {m['spread']:g}",
-        "reaching.blind": (
-            f"mean {blind['mean_mm']:.2f} mm, max {blind['max_mm']:.1f} mm; rendered babbling adds the "
-            "blob-centroid error the analytic simulation (itga_resolution) leaves out"
+        "reaching.blind": f"mean {blind['mean_mm']:.2f} mm, max {blind['max_mm']:.1f} mm; {babbling}"
+        + (
+            ": rendered babbling adds the blob centroid's error (a ball partly hidden by the hand kept, as "
+            "the thesis's centroid cannot tell) that the analytic simulation (itga_resolution) leaves out"
+            if located
+            else ""
         ),
         "reaching.blind_cross_validated": (
             f"beyond the thesis (nico.core.model_selection): {cv['hidden_units']} centres, spread "
@@ -85,9 +103,14 @@ def run(ctx: Context) -> Outcome:
         ),
         "reaching.robot_feedback": (
             "the same protocol on the simulated robot: the C++ ReachController lock-step with the motors, "
-            f"target and hand located in rendered images; {robot['seen']} of {config.targets} targets seen, "
-            f"p95 {robot['p95_mm']:.2f} mm, hand seen on {robot['mean_feedback_ticks']:.1f} of "
-            f"{robot['mean_ticks']:.1f} ticks"
+            f"target and hand located in rendered images by their blob centroids; {robot['seen']} of "
+            f"{config.targets} targets seen, p95 {robot['p95_mm']:.2f} mm, hand seen on "
+            f"{robot['mean_feedback_ticks']:.1f} of {robot['mean_ticks']:.1f} ticks"
+        ),
+        "reaching.robot_feedback_outline": (
+            "beyond the thesis: the same reaches (model, targets, robots), the balls located by their fitted "
+            f"outlines and a hand ball partly hidden not used; p95 {robot_outline['p95_mm']:.2f} mm, hand "
+            f"seen on {robot_outline['mean_feedback_ticks']:.1f} of {robot_outline['mean_ticks']:.1f} ticks"
         ),
         "reaching.neck_blind": (
             "the neck babbles within ±5 % of each neck joint's range; the samples are rotated by the "
@@ -125,12 +148,22 @@ def run(ctx: Context) -> Outcome:
             f"{t['neck']['heldout_rmse_9input_mm']:.1f} against {t['neck']['heldout_rmse_6input_mm']:.1f} mm"
         ),
         "reaching.pointing": (
-            f"blind, {config.pointing_targets} targets 400–700 mm away, mean {pointing['mean_deg']:.1f}°, "
-            f"max {pointing['max_deg']:.1f}°; the shoulder steps aim at the line from the shoulder as f~ "
-            "places it (beyond Eq. 5.9, whose fixed point J~'s direction error near the stretched arm tilts: "
-            f"{unaimed['fraction_within_3deg']:.0%} within 3°, max {unaimed['max_deg']:.1f}°)"
+            f"blind, {config.pointing_targets} targets 400–700 mm away, the shoulder steps J~'#(xt − x~) as "
+            f"Eq. 5.9 has them: mean {pointing['mean_deg']:.1f}°, max {pointing['max_deg']:.1f}° (J~'s "
+            "direction error near the stretched arm tilts the fixed point off the line)"
+        ),
+        "reaching.pointing_aimed": (
+            "beyond Eq. 5.9: the shoulder steps aim at the hand's place on the line from the shoulder as f~ "
+            f"places it; the same targets, mean {aimed['mean_deg']:.1f}°, max {aimed['max_deg']:.1f}°"
         ),
         "reaching.reachability": "targets reached within a fixed number of steps, held-out test set",
     }
+    if outline_blind:  # rendered babbling only: a quick run's analytic one locates no ball image
+        notes["reaching.blind_outline"] = (
+            "beyond the thesis: the same babbling postures, the balls located by their fitted outlines and a "
+            f"ball partly hidden by the hand not kept; {outline_blind['samples']} samples, "
+            f"{outline_blind['hidden_units']} units, mean {outline_blind['mean_mm']:.2f} mm, max "
+            f"{outline_blind['max_mm']:.1f} mm"
+        )
     names = ("fig_knee", "fig_errors", "fig5_4", "fig_pointing", "fig5_9")
     return Outcome(m, notes, [files[k] for k in names if k in files])
