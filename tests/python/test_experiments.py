@@ -47,6 +47,14 @@ def test_one_experiment_from_the_command_line(tmp_path):
     assert metrics["resolutions"]["80x60"]["mean_mm"] == rows[0]["ours"]
     assert metrics["thesis_comparison"] == rows  # the thesis's numbers beside ours in the file itself
     assert metrics["run"] == {"experiment": "perception", "quick": True, "seed": 0}
+    # from rendered images: the thesis's blob centroid shown, the fitted outline beside it as beyond
+    kinds = {r["quantity"].split(":")[0]: r["kind"] for r in rows if r["quantity"].startswith("rendered")}
+    assert kinds == {
+        "rendered images, blob centroid (the thesis's)": "no claim",
+        "rendered images, fitted outline": "beyond",
+    }
+    rendered = metrics["rendered"]
+    assert rendered["centroid"]["640x480"]["seen"] == rendered["outline"]["640x480"]["seen"] > 0
     markdown = Path(result["reproduction"]).read_text()
     assert "stereo perception error at 640x480" in markdown
     assert (tmp_path / "perception" / "perception_error.png").is_file()

@@ -64,7 +64,7 @@ def test_pointing_ends_near_the_shoulder_target_line(setup):
     assert np.linalg.norm(pointing.shoulder_estimate(model.net) - shoulder) < 15.0
     aimed, plain = [], []
     for target in far:
-        result = pointing.point_at(model.net, arm, target)
+        result = pointing.point_at(model.net, arm, target, aim=True)
         assert result.truncated.any() and not result.converged
         assert result.stop_reason == control.StopReason.ALIGNED
         aimed.append(pointing.pointing_angle_deg(arm, result.theta, target))

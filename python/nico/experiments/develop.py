@@ -316,7 +316,7 @@ class Development:
         """§6.3.2's same-subject protocol on the simulated robot itself (nico attend): motors, the objects
         located in the peripheral images, every frame of the caregiver's head rendered and estimated."""
         train, test = (10, 3) if self.requested.quick else (100, 20)
-        config = embodied_attention.EmbodiedConfig(camera_yaml=self._calibration())
+        config = embodied_attention.EmbodiedConfig(camera_yaml=self._calibration(), aimed_pointing=True)
         result = embodied_attention.session(
             self._forward_model().net,
             ["dan"],

@@ -60,7 +60,8 @@ def run(net: learning.Rbfn, arm: ArmKinematics, targets: np.ndarray, steps: int 
     options = control.presets.aimed_pointing(estimate).replace(limits=limits)
     runs: dict[str, list] = {"adaptive": [], "fixed": [], "eq5_9": []}
     for t in targets:
-        start, adaptive = _phase(pointing_plan.point_at(net, arm, t, shoulder_estimate=estimate), steps)
+        aimed = pointing_plan.point_at(net, arm, t, aim=True, shoulder_estimate=estimate)
+        start, adaptive = _phase(aimed, steps)
         runs["adaptive"].append(_score(arm, start, adaptive, t))
         runs["fixed"].append(_score(arm, start, fixed_step.hold_step_size(net, start, t, options, steps), t))
         start, unaimed = _phase(pointing_plan.point_at(net, arm, t, aim=False), steps)

@@ -40,8 +40,8 @@ def run(ctx: Context) -> Outcome:
     for m, words in (("centroid", "the colour blob's centroid, as the thesis"), ("outline", _OUTLINE)):
         for name, v in per_method[m].items():
             notes[f"perception.{m}_{name}"] = (
-                f"{words}; p95 {v['p95_mm']:.2f}, max {v['max_mm']:.2f} mm over the {v['seen']} of "
-                f"{rendered} rendered postures both methods saw, partly hidden balls included"
+                f"{words}; median {v['median_mm']:.2f}, p95 {v['p95_mm']:.2f}, max {v['max_mm']:.2f} mm over "
+                f"the {v['seen']} of {rendered} rendered postures both methods saw (partly hidden balls too)"
             )
     metrics = {"points": points, "resolutions": per_width, "rendered": {"postures": rendered, **per_method}}
     return Outcome(metrics, notes, [figure])
@@ -57,6 +57,7 @@ def _name(width: int) -> str:
 def _summary(error: np.ndarray) -> dict:
     return {
         "mean_mm": float(np.mean(error)),
+        "median_mm": float(np.median(error)),
         "p95_mm": float(np.percentile(error, 95)),
         "max_mm": float(np.max(error)),
     }
@@ -69,8 +70,9 @@ def _figure(per_width: dict, per_method: dict, path):
     ax.plot(names, [per_width[n]["mean_mm"] for n in names], "o-", label="analytic (true centre), mean")
     ax.plot(names, [per_width[n]["p95_mm"] for n in names], "o:", color="C0", label="analytic, p95")
     for m, color in (("centroid", "C1"), ("outline", "C2")):
-        ax.plot(names, [per_method[m][n]["mean_mm"] for n in names], "s-", color=color, label=f"{m}, mean")
-        ax.plot(names, [per_method[m][n]["p95_mm"] for n in names], "s:", color=color, label=f"{m}, p95")
+        for key, style, what in (("mean_mm", "s-", "mean"), ("p95_mm", "s:", "p95")):
+            values = [per_method[m][n][key] for n in names]
+            ax.plot(names, values, style, color=color, label=f"rendered, {m}, {what}")
     ax.set(xlabel="resolution", ylabel="stereo perception error [mm]", title="Perception error (§4.2.1)")
     ax.set_yscale("log")
     ax.legend(fontsize=7)

@@ -86,6 +86,8 @@ class EmbodiedConfig:
     correction_rounds: int = 2
     correction_deg: float = 0.3  #: ...while some joint is further than this from the plan
     trunk_turn: bool = True  #: turn the trunk toward the object (the right arm alone cannot point far left)
+    #: Aim the shoulder steps at the line from the shoulder as f~ places it (beyond the thesis); else Eq. 5.9.
+    aimed_pointing: bool = False
     #: the robot's stereo calibration it locates the objects with; default: the model's cameras
     camera_yaml: str | None = None
 
@@ -178,7 +180,9 @@ class EmbodiedRobot:
         re-commands that take out what the encoders say the servos fell short under gravity; complete when
         the arm has come to rest."""
         c, start = self.config, self.time_s
-        waist, arm = turned_point(self.net, self.arm, self.frames, target_mm, self.familiar, c.trunk_turn)
+        waist, arm = turned_point(
+            self.net, self.arm, self.frames, target_mm, self.familiar, c.trunk_turn, c.aimed_pointing
+        )
         pan = self._home_posture["neck_pan"] - waist
         plan = np.concatenate([arm, np.degrees([waist, pan])])
         speeds = np.radians(np.abs(plan - self._deg(POINT_JOINTS))) / c.point_s

@@ -34,8 +34,9 @@ class RobotPointer:
         """Points at object ``name``: (the object the true arm line passes closest to, the angle [deg] between
         the arm line and the shoulder -> ``name`` line)."""
         if name not in self._points:
+            # aimed (beyond Eq. 5.9): nico develop, the product, is what points through a RobotPointer
             waist, theta = turned_point(
-                self.net, self.arm, self.frames, OBJECTS_MM[name], self.familiar, self.trunk_turn
+                self.net, self.arm, self.frames, OBJECTS_MM[name], self.familiar, self.trunk_turn, aim=True
             )
             # The exact arm with the trunk turned; its eye frame is the model's frame at that turn.
             arm = ArmKinematics(SCENE, posture={WAIST: waist}, keyframe="babble")

@@ -52,16 +52,16 @@ def point_at(
     arm: ArmKinematics,
     target: np.ndarray,
     step_size: float = 10.0,
-    aim: bool = True,
+    aim: bool = False,
     **fields,
 ) -> control.ReachResult:
     """§5.2: ITGA(f̃,J̃) that, once κ(J̃) passes the threshold or the reach stalls, drives the two shoulder
     joints alone (J' is 3×2 as in the thesis): the elbow and — on Nico's six-joint arm — the wrist columns
-    are dropped; damped in both phases (``control.presets.damped_pointing``). With ``aim`` (beyond the
-    thesis; ``presets.aimed_pointing``) the shoulder steps aim the hand at its place on the line from the
-    shoulder — as f̃ places it (shoulder_estimate, unless given) — through the target, so the arm ends on
-    that line although J̃'s columns point a few degrees off near the stretched arm; ``aim=False``:
-    J̃'#(xt − x̃) as in Eq. 5.9. ``fields``: of :func:`control.point`."""
+    are dropped; damped in both phases (``control.presets.damped_pointing``). By default J̃'#(xt − x̃) as in
+    Eq. 5.9. With ``aim`` (beyond the thesis; ``presets.aimed_pointing``) the shoulder steps aim the hand at
+    its place on the line from the shoulder — as f̃ places it (shoulder_estimate, unless given) — through
+    the target, so the arm ends on that line although J̃'s columns point a few degrees off near the
+    stretched arm. ``fields``: of :func:`control.point`."""
     estimate = fields.pop("shoulder_estimate", None)
     if aim and estimate is None:
         estimate = shoulder_estimate(net)

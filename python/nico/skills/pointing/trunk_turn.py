@@ -24,9 +24,11 @@ def turned_point(
     target_home_mm: np.ndarray,
     familiar_mm: np.ndarray,
     turn: bool = True,
+    aim: bool = False,
 ) -> tuple[float, np.ndarray]:
     """The waist angle [rad] toward ``target_home_mm`` (the head at home, Fig. 6.5's frame; 0 without
-    ``turn``) and the arm posture [deg] that points at it from there (``point_at``, blind)."""
+    ``turn``) and the arm posture [deg] that points at it from there (``point_at``, blind: Eq. 5.9, or
+    with ``aim`` the aimed shoulder steps)."""
     waist = frames.trunk_turn(target_home_mm, familiar_mm) if turn else 0.0
     target = transform(frames.model_from_home(waist), target_home_mm)
-    return waist, point_at(net, arm, target).theta
+    return waist, point_at(net, arm, target, aim=aim).theta
