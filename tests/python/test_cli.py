@@ -88,6 +88,13 @@ def test_a_bad_config_file_is_a_clear_error(tmp_path):
     assert run("babble", "--config", str(tmp_path / "bad.toml")).returncode == 2
 
 
+def test_an_unknown_ball_method_is_a_clear_error(tmp_path):
+    for command in ("babble", "reach", "point", "develop"):
+        out = run(command, "--ball-method", "hough", "--out", str(tmp_path / command))
+        assert out.returncode == 2, (command, out.stderr[-2000:])
+        assert "centroid" in out.stderr and "outline" in out.stderr and "hough" in out.stderr, command
+
+
 def test_rerun_reproduces_a_quick_run_and_reports_a_changed_one(tmp_path):
     first = tmp_path / "first"
     assert run("babble", "--samples", "8", "--perception", "analytic", "--out", str(first)).returncode == 0

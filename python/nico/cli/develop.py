@@ -50,9 +50,9 @@ def develop(run: DevelopRun, out: str | None, as_json: bool) -> None:
         raise typer.BadParameter(f"--from must be one of {', '.join(STAGES)}")
     if run.from_stage != STAGES[0] and out is None:
         raise typer.BadParameter("--from needs --out: the folder of the run to resume")
+    check_ball_method(run.ball_method)
     console = Console(stderr=as_json)
     folder = RunFolder.create("develop", out)
-    check_ball_method(run.ball_method)
     config = DevelopConfig(seed=run.seed, quick=run.quick, video=run.video, ball_method=run.ball_method)
     folder.write_config(record("develop", run) | {"used": config.effective()})
     start = time.perf_counter()
