@@ -17,7 +17,7 @@ WIDTHS = (80, 160, 320, 640)
 
 
 def run(ctx: Context) -> Outcome:
-    points, rendered = (500, 30) if ctx.quick else (5000, 300)
+    points, rendered = (500, 30) if ctx.quick else (5000, 200)
     ctx.status(f"perception: {points} arm postures seen at every resolution, {rendered} of them rendered")
     theta, truth = seen_postures(points, WIDTHS, np.random.default_rng([ctx.seed, 3]))
     per_width = {}
