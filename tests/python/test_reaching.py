@@ -65,7 +65,7 @@ def test_pointing_ends_near_the_shoulder_target_line(setup):
     assert np.linalg.norm(pointing.shoulder_estimate(model.net) - shoulder) < 15.0
     aimed, plain = [], []
     for target in far:
-        result = pointing.point_at(model.net, arm, target)
+        result = pointing.point_at(model.net, arm, target, aim=True)
         assert result.truncated.any() and not result.converged
         assert result.stop_reason == control.StopReason.ALIGNED
         aimed.append(pointing.pointing_angle_deg(arm, result.theta, target))
@@ -92,10 +92,11 @@ def test_unknown_variant_is_refused(setup):
 
 @pytest.fixture(scope="module")
 def rendered_run():
-    """The thesis-protocol run: 400 rendered samples at 320x240, spread 130, knee margin, 100 targets; the
-    neck-babbled model from 400 more at the neck's default (§5.1's) range."""
-    data = babble(BabbleConfig(samples=400, perception="rendered", seed=0))
-    neck = babble(BabbleConfig(samples=400, perception="rendered", neck=True, seed=5))
+    """The thesis-protocol run with the project's improvements (the balls' outlines fitted, pointing aimed):
+    400 rendered samples at 320x240, spread 130, knee margin, 100 targets; the neck-babbled model from 400
+    more at the neck's default (§5.1's) range."""
+    data = babble(BabbleConfig(samples=400, perception="rendered", ball_method="outline", seed=0))
+    neck = babble(BabbleConfig(samples=400, perception="rendered", ball_method="outline", neck=True, seed=5))
     return reach_experiment.run(data, reach_experiment.ReachConfig(), neck_dataset=neck)
 
 
@@ -107,8 +108,8 @@ def test_issue_6_numbers_on_rendered_babbling(rendered_run, tmp_path):
     assert m["feedback_640_mean_error_mm"] <= 1.0
     # The issue asks for all 20 within 3 deg. Eq. 5.9 alone left 18/20 here (3-4 deg misses: J~'s direction
     # error at stretched-arm postures); aimed at the shoulder f~ implies, all end within 3 deg.
-    assert m["tests"]["pointing"]["blind"]["fraction_within_3deg"] == 1.0
-    assert m["tests"]["pointing"]["feedback"]["fraction_within_3deg"] == 1.0
+    assert m["tests"]["pointing"]["blind_aimed"]["fraction_within_3deg"] == 1.0
+    assert m["tests"]["pointing"]["feedback_aimed"]["fraction_within_3deg"] == 1.0
     assert m["tests"]["pointing"]["shoulder_estimate_error_mm"] < 15.0
     assert m["reachability_accuracy"] >= 0.9
     assert m["tests"]["fig5_4"]["more_curved"]["sign_test_p"] < 0.05  # Fig. 5.4: curved beside straight

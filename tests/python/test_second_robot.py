@@ -57,7 +57,9 @@ def test_a_description_its_model_contradicts_is_refused_naming_what_is_missing(t
     (folder / "robot.toml").write_text(
         text.replace('"wrist_deviate"]', '"wrist_twist"]').replace('"cam_right"', '"cam_middle"')
     )
-    with pytest.raises(robot_description.DescriptionError, match="(?s)joint 'wrist_twist'.*camera 'cam_middle'"):
+    with pytest.raises(
+        robot_description.DescriptionError, match="(?s)joint 'wrist_twist'.*camera 'cam_middle'"
+    ):
         robot_description.load(str(folder / "robot.toml"))
     out = nico("develop", "--robot", str(folder / "robot.toml"), "--stages", "calibrate", cwd=tmp_path)
     assert out.returncode == 2 and "wrist_twist" in out.stderr, out.stderr[-1500:]

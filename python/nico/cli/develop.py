@@ -7,7 +7,7 @@ import time
 
 import typer
 
-from nico.cli.common import emit_json
+from nico.cli.common import BALL_METHOD_HELP, check_ball_method, emit_json
 from nico.cli.config import configured, option, record
 from nico.experiments.develop import ANY_ROBOT_STAGES, STAGES, DevelopConfig
 from nico.experiments.run_folder import RunFolder
@@ -26,6 +26,7 @@ class DevelopRun:
         "Record short MP4 clips (babbling, a blind and a feedback reach, pointing, a joint-attention "
         "episode) into the stage folders; report.html shows them.",
     )
+    ball_method: str = option(DEFAULTS.ball_method, BALL_METHOD_HELP)
     from_stage: str = option(
         STAGES[0], f"Resume at this stage of --out's run: {', '.join(STAGES)}.", "--from"
     )
@@ -57,7 +58,10 @@ def develop(run: DevelopRun, out: str | None, as_json: bool) -> None:
     from nico.experiments.develop import Development, StageNotReady, plan_stages
 
     only = [s.strip() for s in run.stages.split(",") if s.strip()]
-    config = DevelopConfig(seed=run.seed, quick=run.quick, video=run.video, robot=run.robot)
+    check_ball_method(run.ball_method)
+    config = DevelopConfig(
+        seed=run.seed, quick=run.quick, video=run.video, robot=run.robot, ball_method=run.ball_method
+    )
     try:
         stages = plan_stages(run.from_stage, only, robot_description.load(run.robot))
     except (ValueError, robot_description.DescriptionError) as error:

@@ -38,7 +38,8 @@ class Context:
         babbled on the executor (submitted once per run; experiments asking for the same config share it)."""
         # the neck's range is in the name, so babbling saved at another range is never taken for this one
         kind = f"neck_range{config.neck_range:g}" if config.neck else "head_fixed"
-        name = f"{config.perception}_{config.width}_{kind}_{config.samples}_seed{config.seed}"
+        perception = config.perception + (f"_{config.ball_method}" if config.perception == "rendered" else "")
+        name = f"{perception}_{config.width}_{kind}_{config.samples}_seed{config.seed}"
         if name not in self._datasets:
             path = self.out / "babble" / f"{name}.npz"
             if path.is_file():

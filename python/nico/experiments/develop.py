@@ -49,6 +49,9 @@ class DevelopConfig:
     stereo_views: int = 15
     targets: int = 100
     pointing_targets: int = 20
+    #: How babbling and the robot locate the balls (vision.BALL_METHODS). The development is the product, so
+    #: it keeps the project's outline fit; "centroid" is the thesis's (nico experiment's reproduction rows).
+    ball_method: str = "outline"
     video: bool = (
         True  #: short clips of babbling, reaching, pointing and joint attention (experiments.videos)
     )
@@ -139,6 +142,7 @@ class Development:
             seed=self.config.seed,
             camera_yaml=self._calibration(),
             robot=self.config.robot,
+            ball_method=self.config.ball_method,
         )
 
     def _power_on(self):
@@ -263,7 +267,7 @@ class Development:
         return RobotReacher(self.robot, self._forward_model().net, self._robot_config())
 
     def _robot_config(self) -> RobotReachConfig:
-        return RobotReachConfig(camera_yaml=self._calibration())
+        return RobotReachConfig(camera_yaml=self._calibration(), ball_method=self.config.ball_method)
 
     def _reach_on_robot(self, config: reach_experiment.ReachConfig) -> dict:
         """§4.3 on the simulated robot: motors follow the ReachController, cameras see target and hand."""
@@ -338,7 +342,7 @@ class Development:
         """§6.3.2's same-subject protocol on the simulated robot itself (nico attend): motors, the objects
         located in the peripheral images, every frame of the caregiver's head rendered and estimated."""
         train, test = (10, 3) if self.requested.quick else (100, 20)
-        config = embodied_attention.EmbodiedConfig(camera_yaml=self._calibration())
+        config = embodied_attention.EmbodiedConfig(camera_yaml=self._calibration(), aimed_pointing=True)
         result = embodied_attention.session(
             self._forward_model().net,
             ["dan"],
