@@ -7,6 +7,7 @@ import json
 
 import numpy as np
 import pytest
+from caregivers import head_pointer
 from cli_output import json_line
 from nico.skills.attention import embodied as ea
 from nico.skills.attention.caregiver import OBJECTS_MM, SUBJECTS
@@ -125,15 +126,7 @@ def test_the_same_subject_protocol_on_the_robot_learns_a_head_that_points(model,
     population's eye-only ranges): at least the thesis's 95 %."""
     from nico.core.learning import Rbfn
 
-    pointer = SUBJECTS["dan"].replace(
-        eye_only_range_yaw_deg=0.0,
-        eye_only_range_pitch_deg=0.0,
-        head_gain_yaw=1.0,
-        head_gain_pitch=1.0,
-        dwell_median_s=3.5,
-        dwell_log_sd=0.1,
-        head_amplitude_cv=0.05,
-    )
+    pointer = head_pointer()
     monkeypatch.setitem(SUBJECTS, "dan", pointer)
     m = ea.session(Rbfn.load(str(model)), ["dan"], 100, 20, seed=0)["metrics"]
     assert m["recognition_rate"] >= 0.95

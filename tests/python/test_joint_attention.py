@@ -6,6 +6,7 @@ import dataclasses
 
 import numpy as np
 import pytest
+from caregivers import head_pointer
 from nico.robot import pointing_events
 from nico.robot.pointing_events import PointingEvents
 from nico.skills.attention import caregiver as cg
@@ -62,15 +63,7 @@ def test_social_delays_as_the_thesis_measures_them():
 def test_a_subject_whose_head_makes_the_whole_shift_is_learned_almost_perfectly(monkeypatch):
     """The learner itself: a caregiver whose head points at the object, steadily, and rests there past the
     sampling moment."""
-    pointer = cg.SUBJECTS["dan"].replace(
-        eye_only_range_yaw_deg=0.0,
-        eye_only_range_pitch_deg=0.0,
-        head_gain_yaw=1.0,
-        head_gain_pitch=1.0,
-        dwell_median_s=3.5,
-        dwell_log_sd=0.1,
-        head_amplitude_cv=0.05,
-    )
+    pointer = head_pointer()
     monkeypatch.setitem(cg.SUBJECTS, "dan", pointer)
     config = ja.AttentionConfig(pose_noise_deg=0.5)
     rate = ja.recognition_rate(ja.collect("dan", 80, config, 3), ja.tests("dan", 20, config, 3), config)
