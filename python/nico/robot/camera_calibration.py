@@ -112,13 +112,11 @@ class BoardScene:
         from nico._core import sim
 
         self.config = config
+        robot = config.description
         # The Simulator owns the World and its mocap Scene control; it is never ticked here.
-        self.simulator = sim.Simulator(config.description.scene(config.scene))
-        self.nominal = vision.peripheral_rig_from_model(
-            config.width, config.height, robot=config.description
-        ).left
+        self.simulator = sim.Simulator(robot.scene(config.scene))
+        self.nominal = vision.peripheral_rig_from_model(config.width, config.height, robot=robot).left
         self.world = self.simulator.world
-        robot = self.simulator.robot
         self.world.reset_to_keyframe(robot.power_on_keyframe)
         q = self.world.joint_positions.copy()
         for joint, position in robot.camera_calibration_posture.items():  # the arms out of view

@@ -9,7 +9,6 @@ from collections.abc import Mapping
 import numpy as np
 
 from nico._core import sim
-from nico.body.kinematics import NECK_JOINTS
 from nico.core import control
 from nico.robot.handle import Robot
 
@@ -17,18 +16,18 @@ from nico.robot.handle import Robot
 def eye_in_imu(robot: Robot) -> np.ndarray:
     """The eye frame's axes in the head gyro's frame (v_gyro = E v_eye). Fixed while the eyes are parallel and
     still in the head — hardware geometry, read once from the simulated head."""
-    return np.asarray(sim.eye_in_imu(robot.sim.world, robot.sim.robot))
+    return np.asarray(sim.eye_in_imu(robot.sim.world, robot.description))
 
 
 class NeckGyro:
     """Gyro samples (utime [us], rate [rad/s, gyro frame], neck [deg]) since ``restart``."""
 
-    def __init__(self, robot: Robot, neck_joints: tuple[str, ...] = NECK_JOINTS):
+    def __init__(self, robot: Robot):
         if robot.sim is None:
             raise ValueError("NeckGyro reads the simulated head gyro")
         self.robot = robot
-        self.neck_joints = neck_joints
-        self._index = [robot.driver.joint_index(n) for n in neck_joints]
+        self.neck_joints = tuple(robot.description.neck_joints)
+        self._index = [robot.driver.joint_index(n) for n in self.neck_joints]
         self.samples: list[tuple[int, np.ndarray, np.ndarray]] = []
 
     def neck_deg(self) -> np.ndarray:

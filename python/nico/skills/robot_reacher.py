@@ -81,7 +81,7 @@ class RobotReacher:
         ranges = {j.name: (j.range_min, j.range_max) for j in robot.sim.world.joints}
         self.limits = np.degrees([ranges[n] for n in self.body.arm_joints])
         self.shoulder = pointing.shoulder_estimate(net)  # where f~ places the shoulder: pointing's aim
-        self.gyro = NeckGyro(robot, tuple(self.body.neck_joints))
+        self.gyro = NeckGyro(robot)
         self.eye_in_imu = eye_in_imu(robot)
         self.neck_reference_deg = self.gyro.neck_deg()  # the head now (babble posture): the model's frame
         self.pipelines = {
