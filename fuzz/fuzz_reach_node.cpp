@@ -1,4 +1,4 @@
-/// nico-reach's node (cpp/apps/reach_node) fed a stream of fuzzed NICO_JOINT_STATE, NICO_TARGET, NICO_HAND,
+/// nico-reach's node (cpp/nico/nodes/reach_node) fed a stream of fuzzed NICO_JOINT_STATE, NICO_TARGET, NICO_HAND,
 /// NICO_STEREO and NICO_IMU messages and ticks, over an in-process LCM bus, with a small learned model and a stereo
 /// rig. Properties: no crash, no sanitizer report, no exception out of the node; every message is counted exactly once
 /// (accepted, stale/out of order/from the future, or invalid with a reason); every joint command it publishes is
@@ -11,10 +11,10 @@
 #include "app_paths.hpp"
 #include "fuzz_util.hpp"
 #include "nico/control/reach_controller.hpp"
+#include "nico/nodes/reach_node.hpp"
 #include "nico/runtime/channels.hpp"
 #include "nico/runtime/lcm_bus.hpp"
 #include "nico/runtime/message_codec.hpp"
-#include "reach_node.hpp"
 
 namespace {
 
@@ -37,15 +37,15 @@ control::ReachControllerOptions controller_options(bool pointing) {
 }
 
 /// The node as nico-reach runs it for Nico: its arm and neck joints, from its description.
-apps::ReachNodeOptions node_options() {
+nodes::ReachNodeOptions node_options() {
   static const body::RobotDescription robot = body::RobotDescription::load(apps::default_robot_path());
-  apps::ReachNodeOptions o;
+  nodes::ReachNodeOptions o;
   o.joints = robot.arm_joints;
   o.neck_joints = robot.neck_joints;
   return o;
 }
 
-int64_t handled(const apps::ReachNodeCounters& c) {
+int64_t handled(const nodes::ReachNodeCounters& c) {
   return c.joint_states + c.targets + c.hands + c.stereo_pairs + c.imus + c.ignored_imus + c.stale + c.out_of_order +
          c.from_future + c.invalid;
 }
@@ -70,7 +70,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
   auto records = fuzz::split_records(data, size);
   control::ReachController controller(model, controller_options(size % 2 == 1));  // odd sizes: with pointing
   runtime::LcmBus bus("memq://");
-  apps::ReachNode node(controller, bus, node_options());
+  nodes::ReachNode node(controller, bus, node_options());
   node.set_stereo_rig(rig);
   bus.subscribe(runtime::kJointCommandChannel,
                 [](const std::string&, const std::vector<uint8_t>& b) { check_command(b); });

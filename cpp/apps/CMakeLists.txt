@@ -14,22 +14,13 @@ target_include_directories(nico_app_paths PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(nico_app_paths PUBLIC nico::body)
 target_compile_definitions(nico_app_paths PRIVATE NICO_MODELS_DIR="${PROJECT_SOURCE_DIR}/models")
 
-# The simulated robot as an LCM node (nico-sim's core; also linked by the tests).
-add_library(nico_sim_node STATIC sim_node.cpp stereo_publisher.cpp)
-target_include_directories(nico_sim_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(nico_sim_node PUBLIC nico::sim nico::runtime nico_app_paths)
-
-# The reaching controller as an LCM node (nico-reach's core; also linked by the tests).
-add_library(nico_reach_node STATIC reach_node.cpp)
-target_include_directories(nico_reach_node PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(nico_reach_node PUBLIC nico::control nico::vision nico::runtime nico_app_paths)
 add_executable(nico-reach nico_reach.cpp)
-target_link_libraries(nico-reach PRIVATE nico_reach_node nico_command_line)
+target_link_libraries(nico-reach PRIVATE nico::reach_node nico_app_paths nico_command_line)
 
 add_executable(nico-sim nico_sim.cpp)
-target_link_libraries(nico-sim PRIVATE nico_sim_node nico_command_line)
+target_link_libraries(nico-sim PRIVATE nico::sim_nodes nico_app_paths nico_command_line)
 add_executable(nico-calibrate nico_calibrate.cpp)
-target_link_libraries(nico-calibrate PRIVATE nico_sim_node nico_command_line)
+target_link_libraries(nico-calibrate PRIVATE nico::sim nico::runtime nico_app_paths nico_command_line)
 
 if(SKBUILD)
   install(TARGETS nico-lcm-echo nico-sim nico-calibrate nico-reach DESTINATION ${SKBUILD_SCRIPTS_DIR})

@@ -21,13 +21,13 @@
 #include "nico/control/shoulder_estimate.hpp"
 #include "nico/drivers/joint_table.hpp"
 #include "nico/learning/model_io.hpp"
+#include "nico/nodes/reach_node.hpp"
 #include "nico/runtime/channels.hpp"
 #include "nico/runtime/clock.hpp"
 #include "nico/runtime/fixed_rate_executor.hpp"
 #include "nico/runtime/loop_stats_message.hpp"
 #include "nico/runtime/message_codec.hpp"
 #include "nico/vision/camera_io.hpp"
-#include "reach_node.hpp"
 
 namespace {
 
@@ -71,7 +71,7 @@ nico::control::JointLimits limits_deg(const nico::drivers::JointTable& table, co
   return limits;
 }
 
-void print_json(const nico::runtime::LoopStatistics& s, const nico::apps::ReachNode& node,
+void print_json(const nico::runtime::LoopStatistics& s, const nico::nodes::ReachNode& node,
                 const nico::control::ReachController& controller) {
   const auto& c = node.counters();
   const auto& t = node.last_tick();
@@ -263,14 +263,14 @@ int main(int argc, char** argv) {
     options.head = head;
     nico::control::ReachController controller(std::move(model), options);
     nico::runtime::LcmBus bus(url);
-    nico::apps::ReachNodeOptions node_options;
+    nico::nodes::ReachNodeOptions node_options;
     node_options.joints = joints;
     node_options.neck_joints = neck_joints;
     node_options.freshness.max_age_us = static_cast<int64_t>(max_age * 1e6);
     node_options.watchdog_us = static_cast<int64_t>(watchdog * 1e6);
     node_options.retarget_mm = retarget_mm;
     node_options.integrate_commands = !from_encoders;
-    nico::apps::ReachNode node(controller, bus, node_options);
+    nico::nodes::ReachNode node(controller, bus, node_options);
     if (!stereo_rig_path.empty()) node.set_stereo_rig(nico::vision::load_stereo_yaml(stereo_rig_path));
     if (!quiet)
       std::cout << "nico-reach: " << joints.size() << " joints, model of " << controller.num_joints() << " inputs, on '"

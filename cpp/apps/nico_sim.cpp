@@ -15,14 +15,14 @@
 #include "app_paths.hpp"
 #include "command_line.hpp"
 #include "nico/drivers/calibration.hpp"
+#include "nico/nodes/sim_node.hpp"
+#include "nico/nodes/stereo_publisher.hpp"
 #include "nico/runtime/channels.hpp"
 #include "nico/runtime/clock.hpp"
 #include "nico/runtime/fixed_rate_executor.hpp"
 #include "nico/runtime/loop_stats_message.hpp"
 #include "nico/runtime/message_codec.hpp"
 #include "nico/sim/sim_motor_driver.hpp"
-#include "sim_node.hpp"
-#include "stereo_publisher.hpp"
 
 namespace {
 
@@ -36,7 +36,7 @@ bool parse_vector3(const std::string& text, Eigen::Vector3d& out) {
   return in && c1 == ',' && c2 == ',' && in.peek() == EOF;
 }
 
-void print_json(const nico::runtime::LoopStatistics& s, const nico::apps::SimNodeCounters& c) {
+void print_json(const nico::runtime::LoopStatistics& s, const nico::nodes::SimNodeCounters& c) {
   std::ostringstream out;
   out << std::setprecision(6) << "{\"node\": \"nico-sim\", \"ticks\": " << s.ticks
       << ", \"deadline_misses\": " << s.deadline_misses << ", \"tick_compute_p50_ms\": " << s.compute_p50 * 1e3
@@ -114,7 +114,7 @@ int main(int argc, char** argv) {
          "--stereo-size",
          [&](const std::string& text) {
            try {
-             stereo_resolution = nico::apps::parse_resolution(text);
+             stereo_resolution = nico::nodes::parse_resolution(text);
            } catch (const std::invalid_argument& e) {
              throw CLI::ValidationError("--stereo-size", e.what());
            }
@@ -135,11 +135,11 @@ int main(int argc, char** argv) {
   try {
     nico::sim::Simulator sim(nico::apps::scene_path(scene, nico::body::RobotDescription::load(robot_path)), options);
     nico::runtime::LcmBus bus(url);
-    nico::apps::SimNodeOptions node_options;
+    nico::nodes::SimNodeOptions node_options;
     node_options.freshness.max_age_us = static_cast<int64_t>(max_age * 1e6);
     node_options.watchdog_us = static_cast<int64_t>(watchdog * 1e6);
     node_options.speed = speed;
-    nico::apps::SimNode node(sim, bus, node_options);
+    nico::nodes::SimNode node(sim, bus, node_options);
     if (calibrate) {
       const auto table =
           nico::drivers::JointTable::load_csv(joints_path.empty() ? sim.robot().joint_table : joints_path);
@@ -147,7 +147,7 @@ int main(int argc, char** argv) {
       node.set_calibration(nico::drivers::calibrate(sim.motors(), table, plan).joints);
     }
     if (stereo_rate > 0)  // in simulated time: one pair every round(10 Hz / rate) ticks
-      node.add_tick_hook(nico::apps::StereoPublisher(sim, stereo_rate, stereo_resolution));
+      node.add_tick_hook(nico::nodes::StereoPublisher(sim, stereo_rate, stereo_resolution));
     if (!quiet)
       std::cout << "nico-sim: " << sim.world().joints().size() << " joints, seed " << options.seed << ", on '"
                 << bus.url() << "' at " << 10.0 * speed << " Hz" << (node.calibrated() ? ", calibrated" : "")

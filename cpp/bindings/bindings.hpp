@@ -18,6 +18,7 @@ void bind_vision_timing(pybind11::module_& m);
 void bind_vision_synthetic(pybind11::module_& m);
 void bind_vision_head_pose(pybind11::module_& m);
 void bind_runtime(pybind11::module_& m);
+void bind_nodes(pybind11::module_& m);
 void bind_control(pybind11::module_& m);
 void bind_control_options(pybind11::module_& m);
 void bind_presets(pybind11::module_& core);  ///< adds the presets submodule

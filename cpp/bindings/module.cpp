@@ -47,4 +47,6 @@ PYBIND11_MODULE(_core, m) {
   nico::bindings::bind_vision_head_pose(vision);
   auto runtime = m.def_submodule("runtime", "LCM transport and nico_lcm message codecs.");
   nico::bindings::bind_runtime(runtime);
+  auto nodes = m.def_submodule("nodes", "LCM nodes: the simulated robot behind a lock-step bus.");
+  nico::bindings::bind_nodes(nodes);  // after runtime: it hands out LcmBus
 }

@@ -15,7 +15,7 @@ nico_add_gtest(test_runtime runtime/test_message_codec.cpp runtime/test_lcm_bus.
 target_link_libraries(test_runtime PRIVATE nico::runtime)
 
 nico_add_gtest(test_sim_node runtime/test_sim_node.cpp)
-target_link_libraries(test_sim_node PRIVATE nico_sim_node)
+target_link_libraries(test_sim_node PRIVATE nico::sim_nodes)
 
 nico_add_gtest(test_body body/test_robot_description.cpp)
 target_link_libraries(test_body PRIVATE nico::sim)
@@ -47,4 +47,4 @@ nico_add_gtest(test_control control/test_itga.cpp control/test_pointing.cpp cont
 target_link_libraries(test_control PRIVATE nico::control)
 
 nico_add_gtest(test_reach_node control/test_reach_node.cpp)
-target_link_libraries(test_reach_node PRIVATE nico_reach_node nico::sim)
+target_link_libraries(test_reach_node PRIVATE nico::reach_node nico::sim)

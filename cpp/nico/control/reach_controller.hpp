@@ -18,7 +18,7 @@
 
 namespace nico::control {
 
-/// The controller's state (reach_status_t reports it coarser: see nico::apps::status_state).
+/// The controller's state (reach_status_t reports it coarser: see nico::nodes::status_state).
 enum class ReachState : std::int8_t {
   kIdle = 0,          ///< no target
   kReaching = 1,      ///< stepping towards the target

@@ -2,8 +2,6 @@
 
 #include <stdexcept>
 
-#include "nico/runtime/clock.hpp"
-
 namespace nico::runtime {
 
 const char* to_string(Freshness verdict) {
@@ -43,8 +41,8 @@ Freshness FreshnessCheck::check(int64_t utime, int64_t now_utime) {
   return Freshness::kFresh;
 }
 
-bool admit(FreshnessCheck& check, int64_t utime, RejectionCounts& counts, std::string& why) {
-  const Freshness verdict = check.check(utime, now_utime());
+bool admit(FreshnessCheck& check, int64_t utime, int64_t now_utime, RejectionCounts& counts, std::string& why) {
+  const Freshness verdict = check.check(utime, now_utime);
   if (verdict == Freshness::kFresh) return true;
   if (verdict == Freshness::kStale) ++counts.stale;
   if (verdict == Freshness::kOutOfOrder) ++counts.out_of_order;

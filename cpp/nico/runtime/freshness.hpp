@@ -46,8 +46,8 @@ struct RejectionCounts {
   int64_t from_future = 0;   ///< rejected: stamped ahead of the clock
 };
 
-/// check(utime, now) on behalf of a node: true when fresh; otherwise counts the reason in `counts` and
+/// check(utime, now_utime) on behalf of a node: true when fresh; otherwise counts the reason in `counts` and
 /// sets `why` to "rejected a message: <reason>".
-bool admit(FreshnessCheck& check, int64_t utime, RejectionCounts& counts, std::string& why);
+bool admit(FreshnessCheck& check, int64_t utime, int64_t now_utime, RejectionCounts& counts, std::string& why);
 
 }  // namespace nico::runtime

@@ -9,6 +9,7 @@ namespace nico::runtime {
 
 struct LcmBus::Subscriber {
   Handler handler;
+  lcm::Subscription* subscription = nullptr;
   void on_message(const lcm::ReceiveBuffer* buffer, const std::string& channel) {
     const auto* begin = static_cast<const uint8_t*>(buffer->data);
     handler(channel, std::vector<uint8_t>(begin, begin + buffer->data_size));
@@ -32,11 +33,23 @@ LcmBus::~LcmBus() = default;
 void LcmBus::publish(const std::string& channel, const void* data, std::size_t size) {
   if (lcm_->publish(channel, data, static_cast<unsigned>(size)) != 0)
     throw std::runtime_error("LCM publish on '" + channel + "' failed");
+  ++published_[channel];
 }
 
-void LcmBus::subscribe(const std::string& channel, Handler handler) {
+int LcmBus::subscribe(const std::string& channel, Handler handler) {
   subscribers_.push_back(std::make_unique<Subscriber>(Subscriber{std::move(handler)}));
-  lcm_->subscribe(channel, &Subscriber::on_message, subscribers_.back().get());
+  auto& subscriber = *subscribers_.back();
+  subscriber.subscription = lcm_->subscribe(channel, &Subscriber::on_message, &subscriber);
+  return static_cast<int>(subscribers_.size()) - 1;
+}
+
+void LcmBus::unsubscribe(int subscription) {
+  if (subscription < 0 || subscription >= static_cast<int>(subscribers_.size()))
+    throw std::out_of_range("LCM bus: no subscription " + std::to_string(subscription));
+  auto& subscriber = *subscribers_[subscription];
+  if (subscriber.subscription == nullptr) return;
+  lcm_->unsubscribe(subscriber.subscription);
+  subscriber.subscription = nullptr;
 }
 
 bool LcmBus::handle(int timeout_ms) {

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,8 +30,13 @@ class LcmBus {
 
   const std::string& url() const { return url_; }
   void publish(const std::string& channel, const void* data, std::size_t size);
-  /// Calls `handler` for messages on channels matching the regular expression `channel`.
-  void subscribe(const std::string& channel, Handler handler);
+  /// Calls `handler` for messages on channels matching the regular expression `channel`; returns the
+  /// subscription's number, for unsubscribe().
+  int subscribe(const std::string& channel, Handler handler);
+  /// Stops a subscription's handler from being called.
+  void unsubscribe(int subscription);
+  /// Messages published through this bus so far, by channel.
+  const std::map<std::string, int64_t>& published() const { return published_; }
   /// Dispatches at most one message; false if none arrived within `timeout_ms`.
   bool handle(int timeout_ms);
 
@@ -39,6 +45,7 @@ class LcmBus {
   std::string url_;
   std::unique_ptr<lcm::LCM> lcm_;
   std::vector<std::unique_ptr<Subscriber>> subscribers_;
+  std::map<std::string, int64_t> published_;
 };
 
 }  // namespace nico::runtime

@@ -8,7 +8,6 @@
 #include <nico_lcm/motor_info_t.hpp>
 
 #include "nico/runtime/calibration_message.hpp"
-#include "nico/runtime/clock.hpp"
 #include "nico/runtime/message_codec.hpp"
 
 namespace nico::runtime {
@@ -38,7 +37,7 @@ void LcmMotorDriver::subscribe() {
       const auto n = static_cast<std::size_t>(msg.num_joints);
       if (msg.name.size() != n || msg.encoder_counts.size() != n || msg.stalled.size() != n)
         throw DecodeError("joint_state_t: array sizes disagree with num_joints");
-      if (freshness_.check(msg.utime, now_utime()) != Freshness::kFresh) return;
+      if (freshness_.check(msg.utime, options_.clock()) != Freshness::kFresh) return;
       if (names_.empty()) {
         names_ = msg.name;
       } else if (msg.name != names_) {
@@ -138,7 +137,7 @@ void LcmMotorDriver::command(int joint, int64_t target_counts, double max_veloci
   if (!std::isfinite(max_velocity) || !std::isfinite(max_effort))
     throw std::invalid_argument("motor command: velocity and effort limits must be finite");
   nico_lcm::motor_command_t msg;
-  msg.utime = now_utime();
+  msg.utime = options_.clock();
   msg.num_joints = 1;
   msg.name = {names_[joint]};
   msg.stop = {false};
@@ -151,7 +150,7 @@ void LcmMotorDriver::command(int joint, int64_t target_counts, double max_veloci
 
 void LcmMotorDriver::publish_stop(const std::vector<int>& joints) {
   nico_lcm::motor_command_t msg;
-  msg.utime = now_utime();
+  msg.utime = options_.clock();
   msg.num_joints = static_cast<int32_t>(joints.size());
   for (const int j : joints) {
     msg.name.push_back(names_[j]);
@@ -184,7 +183,7 @@ void LcmMotorDriver::tick() {
 }
 
 void LcmMotorDriver::publish_calibration(const drivers::CalibratedJoints& joints) {
-  const auto bytes = encode_message(to_message(joints, now_utime()));
+  const auto bytes = encode_message(to_message(joints, options_.clock()));
   bus_->publish(options_.calibration_channel, bytes.data(), bytes.size());
 }
 

@@ -12,6 +12,7 @@
 #include "nico/drivers/calibrated_joints.hpp"
 #include "nico/drivers/motor_driver.hpp"
 #include "nico/runtime/channels.hpp"
+#include "nico/runtime/clock.hpp"
 #include "nico/runtime/freshness.hpp"
 #include "nico/runtime/lcm_bus.hpp"
 
@@ -28,6 +29,7 @@ struct LcmMotorDriverOptions {
   /// Called before each wait for the robot's first messages: an in-process robot sharing the
   /// bus (a test, a lock-step setup) publishes them here.
   std::function<void()> connect_hook;
+  UtimeSource clock = now_utime;  ///< stamps the commands; incoming states' freshness is judged against it
 };
 
 class LcmMotorDriver : public drivers::MotorDriver {

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import time
 
@@ -11,6 +12,7 @@ from nico.cli.common import BALL_METHOD_HELP, check_ball_method, emit_json
 from nico.cli.config import configured, option, record
 from nico.experiments.develop import ANY_ROBOT_STAGES, STAGES, DevelopConfig
 from nico.experiments.run_folder import RunFolder
+from nico.robot.transport import TRANSPORTS
 
 DEFAULTS = DevelopConfig()
 
@@ -35,6 +37,17 @@ class DevelopRun:
         "Run only these stages, comma-separated (in their order; the earlier stages' results are read from "
         "--out). Default: every stage from --from on.",
     )
+    transport: str = option(
+        TRANSPORTS[0],
+        "How the simulated robot is commanded: lcm-lockstep (nico-sim's node and the LCM motor driver on an "
+        "in-process bus, every command and reading as nico_lcm messages) or direct (into the simulator's "
+        "driver; the same numbers, to measure what the bus costs).",
+    )
+    lcm_log: str | None = option(
+        None,
+        "Record the run's LCM traffic into this LCM event log (lcm-logplayer and lcm's EventLog read it).",
+        "--lcm-log",
+    )
     robot: str = option(
         DEFAULTS.robot,
         "The robot to develop: its description, the robot.toml beside its MJCF (default: Nico's, "
@@ -55,7 +68,8 @@ def develop(run: DevelopRun, out: str | None, as_json: bool) -> None:
 
     from nico.core import robot_description
     from nico.experiments import report
-    from nico.experiments.develop import Development, StageNotReady, plan_stages
+    from nico.experiments.develop import Development, StageNotReady, message_counts_since, plan_stages
+    from nico.robot import transport
 
     only = [s.strip() for s in run.stages.split(",") if s.strip()]
     check_ball_method(run.ball_method)
@@ -66,13 +80,18 @@ def develop(run: DevelopRun, out: str | None, as_json: bool) -> None:
         stages = plan_stages(run.from_stage, only, robot_description.load(run.robot))
     except (ValueError, robot_description.DescriptionError) as error:
         raise typer.BadParameter(str(error)) from None
+    if run.transport not in TRANSPORTS:
+        raise typer.BadParameter(f"--transport: one of {', '.join(TRANSPORTS)}")
+    if run.lcm_log is not None and run.transport != "lcm-lockstep":
+        raise typer.BadParameter("--lcm-log records the lcm-lockstep transport's traffic")
     if stages[0] != STAGES[0] and out is None:
         raise typer.BadParameter("--from and --stages after calibrate need --out: the folder of the run")
     console = Console(stderr=as_json)
     folder = RunFolder.create("develop", out)
     folder.write_config(record("develop", run) | {"used": config.effective()})
-    start = time.perf_counter()
-    with console.status("starting") as status:
+    start, sent = time.perf_counter(), transport.traffic()
+    log = transport.recording(run.lcm_log) if run.lcm_log else contextlib.nullcontext()
+    with console.status("starting") as status, transport.using(run.transport), log:
         development = Development(config, folder.path, lambda stage, text: status.update(f"{stage}: {text}"))
         try:
             results = development.run(run.from_stage, only)
@@ -88,6 +107,9 @@ def develop(run: DevelopRun, out: str | None, as_json: bool) -> None:
         "wall_s": time.perf_counter() - start,
         "sim_s": sum(r.get("sim_s", 0.0) for r in results.values() if not r.get("resumed")),
         "samples_total": int(results["babble"]["samples"]),
+        "transport": run.transport,
+        "messages": message_counts_since(sent),
+        "lcm_log": run.lcm_log,
     }
     folder.write_metrics({**summary, "stages": results})
     paths = report.write(results, summary, folder.path)

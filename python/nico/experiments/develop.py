@@ -26,6 +26,7 @@ from nico.experiments.run_folder import RunFolder
 from nico.experiments.sweeps import make_executor
 from nico.robot import camera_calibration as cc
 from nico.robot import encoder_calibration as calib
+from nico.robot import transport
 from nico.robot.video import still
 from nico.skills.attention import embodied as embodied_attention
 from nico.skills.attention import protocols as joint_attention
@@ -81,6 +82,16 @@ def plan_stages(start: str, only: Sequence[str] | None, robot: RobotDescription)
     return stages
 
 
+def message_counts_since(before: dict[str, int]) -> dict[str, int]:
+    """Messages published on the process's lock-step buses since ``before`` (transport.traffic())."""
+    now = transport.traffic()
+    return {
+        channel: n - before.get(channel, 0)
+        for channel, n in sorted(now.items())
+        if n > before.get(channel, 0)
+    }
+
+
 class StageNotReady(RuntimeError):
     """--from a stage whose predecessors have not written their results in that folder."""
 
@@ -123,9 +134,10 @@ class Development:
         for stage in STAGES[: STAGES.index(stages[0])]:
             self.results[stage] = {**self._load(stage), "resumed": True}
         for stage in stages:
-            t0 = time.perf_counter()
+            t0, sent = time.perf_counter(), transport.traffic()
             metrics = getattr(self, f"_{stage}")()
             metrics["wall_s"] = time.perf_counter() - t0
+            metrics["messages"] = message_counts_since(sent)
             RunFolder(self.stage_dir(stage)).write_metrics(metrics)
             self.results[stage] = metrics
         return self.results

@@ -8,9 +8,10 @@ from collections.abc import Callable, Mapping, Sequence
 
 import numpy as np
 
-from nico._core import drivers, runtime
+from nico._core import drivers, nodes, runtime
 from nico.core.robot_description import NICO, RobotDescription
 from nico.robot import encoder_calibration as calib
+from nico.robot import transport as transports
 
 
 class NotCalibratedError(RuntimeError):
@@ -31,6 +32,7 @@ class Robot:
         self.table = table or calib.joint_table(robot=description)
         self.calibration = joints
         self.sim = None  # the Simulator, for simulated robots (scene control and ground truth)
+        self.motors = driver  # the driver under any pacing: a LockstepDriver tells its bus's traffic
         #: Called after every tick (e.g. nico.robot.video.Clip recording a frame); they only observe.
         self.tick_hooks: list[Callable[[], None]] = []
 
@@ -41,13 +43,17 @@ class Robot:
         seed: int = 0,
         real_time: bool = False,
         description: RobotDescription = NICO,
+        transport: str | None = None,
         **sim_options,
     ) -> Robot:
-        """An in-process simulated robot in one of its description's scenes (a role); lock-step unless
-        `real_time` (ticks paced by the wall clock)."""
+        """An in-process simulated robot in one of its description's scenes (a role), commanded over
+        `transport` (nico.robot.transport; default: over a lock-step LCM bus); lock-step unless `real_time`
+        (ticks paced by the wall clock)."""
         simulated = calib.simulator(scene, seed, description, **sim_options)
-        driver = runtime.PacedDriver(simulated.motors) if real_time else simulated.motors
+        motors = transports.motor_driver(simulated, transport)
+        driver = runtime.PacedDriver(motors) if real_time else motors
         robot = cls(driver, description=description)
+        robot.motors = motors
         robot.sim = simulated
         return robot
 
@@ -77,9 +83,16 @@ class Robot:
         """Limiter calibration (C++); over LCM the references are also published to the robot."""
         result = calib.calibrate(self.driver, self.table, options, plan, progress, self.description)
         self.calibration = result.joints
-        if isinstance(self.driver, runtime.LcmMotorDriver):
-            self.driver.publish_calibration(result.joints)
+        if isinstance(self.motors, runtime.LcmMotorDriver | nodes.LockstepDriver):
+            self.motors.publish_calibration(result.joints)
         return result
+
+    @property
+    def transport(self) -> str:
+        """How commands reach the robot: lcm-lockstep, lcm (another process or a robot), or direct."""
+        if isinstance(self.motors, nodes.LockstepDriver):
+            return "lcm-lockstep"
+        return "lcm" if isinstance(self.motors, runtime.LcmMotorDriver) else "direct"
 
     def tick(self, ticks: int = 1) -> None:
         for _ in range(ticks):

@@ -17,13 +17,13 @@
 #include <optional>
 
 #include "arm.hpp"
+#include "nico/nodes/reach_node.hpp"
 #include "nico/runtime/channels.hpp"
 #include "nico/runtime/clock.hpp"
 #include "nico/runtime/message_codec.hpp"
 #include "nico/vision/synthetic.hpp"
-#include "reach_node.hpp"
 
-namespace nico::apps {
+namespace nico::nodes {
 namespace {
 
 using control::test::Arm;
@@ -330,9 +330,9 @@ TEST(ReachNode, IgnoresUncalibratedOrIncompleteJointStates) {
 }
 
 }  // namespace
-}  // namespace nico::apps
+}  // namespace nico::nodes
 
-namespace nico::apps {
+namespace nico::nodes {
 namespace {
 
 /// The joint state with the neck, then the gyro sample of the same time, as nico-sim publishes them: `samples`
@@ -393,4 +393,4 @@ TEST(ReachNode, StaleNanAndEarlyGyroSamplesAreCountedAndIgnored) {
 }
 
 }  // namespace
-}  // namespace nico::apps
+}  // namespace nico::nodes

@@ -10,12 +10,12 @@
 #include <nico_lcm/scene_command_t.hpp>
 
 #include "nico/drivers/calibration.hpp"
+#include "nico/nodes/sim_node.hpp"
 #include "nico/runtime/channels.hpp"
 #include "nico/runtime/clock.hpp"
 #include "nico/runtime/lcm_motor_driver.hpp"
 #include "nico/runtime/message_codec.hpp"
 #include "nico/sim/sim_motor_driver.hpp"
-#include "sim_node.hpp"
 
 using namespace nico;
 
@@ -33,7 +33,7 @@ drivers::CalibrationPlan nico_plan(const drivers::JointTable& table) {
 /// node's simulator one tick (which publishes the state), then lets the LCM driver read it.
 class SteppedLcmDriver : public drivers::MotorDriver {
  public:
-  SteppedLcmDriver(runtime::LcmBus& bus, apps::SimNode& node) : bus_(bus), node_(node), inner_(bus, options(node)) {}
+  SteppedLcmDriver(runtime::LcmBus& bus, nodes::SimNode& node) : bus_(bus), node_(node), inner_(bus, options(node)) {}
   int num_joints() const override { return inner_.num_joints(); }
   std::string joint_name(int j) const override { return inner_.joint_name(j); }
   double counts_per_unit(int j) const override { return inner_.counts_per_unit(j); }
@@ -52,7 +52,7 @@ class SteppedLcmDriver : public drivers::MotorDriver {
   runtime::LcmMotorDriver& inner() { return inner_; }
 
  private:
-  static runtime::LcmMotorDriverOptions options(apps::SimNode& node) {
+  static runtime::LcmMotorDriverOptions options(nodes::SimNode& node) {
     runtime::LcmMotorDriverOptions o;
     o.connect_hook = [&node] {
       node.publish_motor_info(runtime::now_utime());
@@ -61,7 +61,7 @@ class SteppedLcmDriver : public drivers::MotorDriver {
     return o;
   }
   runtime::LcmBus& bus_;
-  apps::SimNode& node_;
+  nodes::SimNode& node_;
   runtime::LcmMotorDriver inner_;
 };
 
@@ -86,7 +86,7 @@ TEST(SimNode, CalibrationOverLcmMatchesInProcess) {
 
   sim::Simulator remote(kScene, seeded(5));
   runtime::LcmBus bus("memq://");
-  apps::SimNode node(remote, bus);
+  nodes::SimNode node(remote, bus);
   SteppedLcmDriver driver(bus, node);
   EXPECT_EQ(driver.num_joints(), 21);
   const auto result = drivers::calibrate(driver, table, nico_plan(table));
@@ -103,7 +103,7 @@ TEST(SimNode, CalibrationOverLcmMatchesInProcess) {
 TEST(SimNode, RejectsStaleOutOfOrderAndUncalibratedCommands) {
   sim::Simulator s(kScene);
   runtime::LcmBus bus("memq://");
-  apps::SimNode node(s, bus);
+  nodes::SimNode node(s, bus);
   const int pan = s.motors().joint_index("neck_pan");
   const int64_t start = s.motors().read(pan).counts;
   nico_lcm::motor_command_t cmd;
@@ -144,7 +144,7 @@ TEST(SimNode, ObeysJointAndSceneCommandsOnceCalibrated) {
   sim::Simulator s(kScene);
   const auto table = drivers::JointTable::load_csv(kJoints);
   runtime::LcmBus bus("memq://");
-  apps::SimNode node(s, bus);
+  nodes::SimNode node(s, bus);
   node.set_calibration(drivers::calibrate(s.motors(), table, nico_plan(table)).joints);
   nico_lcm::joint_command_t joint;
   joint.utime = runtime::now_utime();
@@ -186,9 +186,9 @@ TEST(SimNode, RatesArePerSecondOfItsUtimesAtAnySpeed) {
   for (const double speed : {1.0, 2.0}) {
     sim::Simulator s(kScene, seeded(3));
     runtime::LcmBus bus("memq://");
-    apps::SimNodeOptions options;
+    nodes::SimNodeOptions options;
     options.speed = speed;
-    apps::SimNode node(s, bus, options);
+    nodes::SimNode node(s, bus, options);
     const auto table = drivers::JointTable::load_csv(kJoints);
     node.set_calibration(drivers::calibrate(s.motors(), table, nico_plan(table)).joints);
     nico_lcm::imu_t imu;
@@ -218,7 +218,7 @@ TEST(SimNode, ClampsJointCommandsToTheRangeAndRejectsNonFiniteOnes) {
   sim::Simulator s(kScene);
   const auto table = drivers::JointTable::load_csv(kJoints);
   runtime::LcmBus bus("memq://");
-  apps::SimNode node(s, bus);
+  nodes::SimNode node(s, bus);
   node.set_calibration(drivers::calibrate(s.motors(), table, nico_plan(table)).joints);
   const double high = table.at("neck_pan").range_max;
   publish(bus, runtime::kJointCommandChannel, joint_command("neck_pan", high + 1.0, 0.0, runtime::now_utime()));
@@ -240,7 +240,7 @@ TEST(SimNode, TheWatchdogHoldsJointsWhoseCommandsStop) {
   sim::Simulator s(kScene);
   const auto table = drivers::JointTable::load_csv(kJoints);
   runtime::LcmBus bus("memq://");
-  apps::SimNode node(s, bus);
+  nodes::SimNode node(s, bus);
   node.set_calibration(drivers::calibrate(s.motors(), table, nico_plan(table)).joints);
   const int64_t t0 = runtime::now_utime();
   publish(bus, runtime::kJointCommandChannel, joint_command("neck_pan", 1.0, 0.2, t0));  // 5 s away

@@ -1,4 +1,4 @@
-#include "stereo_publisher.hpp"
+#include "nico/nodes/stereo_publisher.hpp"
 
 #include <cmath>
 #include <nico_lcm/stereo_image_t.hpp>
@@ -7,7 +7,7 @@
 #include "nico/runtime/channels.hpp"
 #include "nico/runtime/message_codec.hpp"
 
-namespace nico::apps {
+namespace nico::nodes {
 
 namespace {
 
@@ -59,4 +59,4 @@ void StereoPublisher::operator()(sim::Simulator& sim, runtime::LcmBus& bus, int6
   ++published_;
 }
 
-}  // namespace nico::apps
+}  // namespace nico::nodes

@@ -11,11 +11,12 @@
 #include <vector>
 
 #include "nico/drivers/calibrated_joints.hpp"
+#include "nico/runtime/clock.hpp"
 #include "nico/runtime/freshness.hpp"
 #include "nico/runtime/lcm_bus.hpp"
 #include "nico/sim/simulator.hpp"
 
-namespace nico::apps {
+namespace nico::nodes {
 
 struct SimNodeOptions {
   runtime::FreshnessOptions freshness;  ///< for every incoming channel
@@ -26,6 +27,7 @@ struct SimNodeOptions {
   /// Simulated seconds per second of the utimes the node is given (nico-sim --speed). Rates (joint velocities, the
   /// gyro) are published per second of utime, so that a node integrating them over utimes gets the simulated angles.
   double speed = 1.0;
+  runtime::UtimeSource clock = runtime::now_utime;  ///< what incoming messages' freshness is judged against
 };
 
 /// What the node has received, by outcome.
@@ -85,4 +87,4 @@ class SimNode {
   int64_t ticks_ = 0;
 };
 
-}  // namespace nico::apps
+}  // namespace nico::nodes

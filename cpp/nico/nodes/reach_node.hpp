@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "nico/control/reach_controller.hpp"
+#include "nico/runtime/clock.hpp"
 #include "nico/runtime/freshness.hpp"
 #include "nico/runtime/lcm_bus.hpp"
 #include "nico/vision/stereo_pipeline.hpp"
@@ -22,7 +23,7 @@ namespace nico_lcm {
 class stereo_image_t;
 }
 
-namespace nico::apps {
+namespace nico::nodes {
 
 /// reach_status_t's state for the controller's state: idle is HOLDING, converged ARRIVED, not converged and
 /// rejected FAILED; while the watchdog holds, HOLDING whatever the controller's state.
@@ -39,6 +40,7 @@ struct ReachNodeOptions {
   /// encoders only at its start: stepping from the measured θ, the servos' steady-state sag under gravity cancels
   /// the small steps near the target and the reach stalls short of it. False: every step from the encoders.
   bool integrate_commands = true;
+  runtime::UtimeSource clock = runtime::now_utime;  ///< what incoming messages' freshness is judged against
 };
 
 /// What the node has received and done, by outcome.
@@ -106,4 +108,4 @@ class ReachNode {
   std::string last_error_;
 };
 
-}  // namespace nico::apps
+}  // namespace nico::nodes

@@ -9,7 +9,7 @@
 #include "nico/sim/camera_renderer.hpp"
 #include "nico/sim/simulator.hpp"
 
-namespace nico::apps {
+namespace nico::nodes {
 
 /// Parses "WxH" (e.g. "320x240"); throws std::invalid_argument unless it is a supported resolution.
 sim::Resolution parse_resolution(const std::string& text);
@@ -31,4 +31,4 @@ class StereoPublisher {
   int64_t published_ = 0;
 };
 
-}  // namespace nico::apps
+}  // namespace nico::nodes

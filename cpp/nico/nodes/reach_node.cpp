@@ -1,4 +1,4 @@
-#include "reach_node.hpp"
+#include "nico/nodes/reach_node.hpp"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -18,7 +18,7 @@
 #include "nico/runtime/clock.hpp"
 #include "nico/runtime/message_codec.hpp"
 
-namespace nico::apps {
+namespace nico::nodes {
 
 namespace {
 
@@ -105,7 +105,7 @@ void ReachNode::reject(const std::string& why) {
 }
 
 bool ReachNode::fresh(runtime::FreshnessCheck& check, int64_t utime) {
-  return runtime::admit(check, utime, counters_, last_error_);
+  return runtime::admit(check, utime, options_.clock(), counters_, last_error_);
 }
 
 void ReachNode::on_joint_state(const std::vector<uint8_t>& bytes) {
@@ -287,4 +287,4 @@ void ReachNode::publish_status(int64_t utime) {
   publish(bus_, runtime::kReachStatusChannel, status);
 }
 
-}  // namespace nico::apps
+}  // namespace nico::nodes

@@ -1,4 +1,4 @@
-#include "sim_node.hpp"
+#include "nico/nodes/sim_node.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,7 +17,7 @@
 #include "nico/runtime/message_codec.hpp"
 #include "nico/sim/sim_motor_driver.hpp"
 
-namespace nico::apps {
+namespace nico::nodes {
 
 namespace {
 
@@ -56,7 +56,7 @@ void SimNode::reject(const std::string& why) {
 }
 
 bool SimNode::fresh(runtime::FreshnessCheck& check, int64_t utime) {
-  return runtime::admit(check, utime, counters_, last_error_);
+  return runtime::admit(check, utime, options_.clock(), counters_, last_error_);
 }
 
 void SimNode::on_motor_command(const std::vector<uint8_t>& bytes) {
@@ -217,4 +217,4 @@ void SimNode::publish_motor_info(int64_t utime) {
   publish(bus_, runtime::kMotorInfoChannel, info);
 }
 
-}  // namespace nico::apps
+}  // namespace nico::nodes

@@ -1,0 +1,56 @@
+/// Bindings of cpp/nico/nodes: the simulated robot behind a lock-step LCM bus.
+
+#include <pybind11/stl.h>
+
+#include "bindings.hpp"
+#include "nico/nodes/lockstep_driver.hpp"
+
+namespace py = pybind11;
+
+namespace nico::bindings {
+
+void bind_nodes(py::module_& m) {
+  using nodes::LockstepDriver;
+  using nodes::LockstepOptions;
+  py::class_<runtime::EventLog, std::shared_ptr<runtime::EventLog>>(
+      m, "EventLog", "A standard LCM event log being written (lcm-logplayer and lcm.EventLog read it).")
+      .def(py::init<const std::string&>(), py::arg("path"))
+      .def("flush", &runtime::EventLog::flush)
+      .def("close", &runtime::EventLog::close, "Flushes and closes the file; later events are dropped.")
+      .def_property_readonly("closed", &runtime::EventLog::closed)
+      .def_property_readonly("path", &runtime::EventLog::path)
+      .def_property_readonly("events", &runtime::EventLog::events);
+  py::class_<nodes::SimNodeCounters>(m, "SimNodeCounters")
+      .def_readonly("motor_commands", &nodes::SimNodeCounters::motor_commands)
+      .def_readonly("joint_commands", &nodes::SimNodeCounters::joint_commands)
+      .def_readonly("calibrations", &nodes::SimNodeCounters::calibrations)
+      .def_readonly("invalid", &nodes::SimNodeCounters::invalid)
+      .def_readonly("clamped", &nodes::SimNodeCounters::clamped)
+      .def_readonly("watchdog_trips", &nodes::SimNodeCounters::watchdog_trips)
+      .def_readonly("stale", &nodes::SimNodeCounters::stale)
+      .def_property_readonly("rejected", &nodes::SimNodeCounters::rejected);
+  py::class_<LockstepDriver, drivers::MotorDriver>(
+      m, "LockstepDriver",
+      "The simulated robot behind a lock-step LCM bus: nico-sim's node and the LCM motor driver on one bus "
+      "(memq:// by default), stepped by the simulated clock. Every command and reading crosses the bus as "
+      "nico_lcm bytes; the same seed gives the same numbers as the simulator's own driver.")
+      .def(py::init([](sim::Simulator& sim, const std::string& url, int64_t start_utime, int64_t watchdog_us,
+                       std::shared_ptr<runtime::EventLog> log) {
+             return std::make_unique<LockstepDriver>(sim, LockstepOptions{url, start_utime, watchdog_us, log});
+           }),
+           py::arg("simulator"), py::arg("url") = "memq://", py::arg("start_utime") = -1, py::arg("watchdog_us") = 0,
+           py::arg("log") = nullptr, py::keep_alive<1, 2>(),
+           "start_utime < 0: go on from the process's newest lock-step utime; log: an EventLog that records every "
+           "message from power-on, stamped with the simulated clock.")
+      .def("publish_calibration", &LockstepDriver::publish_calibration, py::arg("joints"))
+      .def_property_readonly("utime", &LockstepDriver::utime, "The simulated clock now [us].")
+      .def_property_readonly("message_counts", &LockstepDriver::message_counts,
+                             "Messages published on the bus so far, by channel.")
+      .def_property_readonly("sim_node_counters", [](const LockstepDriver& d) { return d.sim_node().counters(); })
+      .def_property_readonly("bus", &LockstepDriver::bus, py::return_value_policy::reference_internal,
+                             "The bus (an LcmBus): other in-process nodes publish and subscribe on it.");
+  m.def("process_message_counts", &LockstepDriver::process_message_counts,
+        "Messages published on every lock-step bus of this process so far, by channel.");
+}
+
+}  // namespace nico::bindings
