@@ -4,6 +4,7 @@
 
 #include "bindings.hpp"
 #include "nico/nodes/lockstep_driver.hpp"
+#include "nico/nodes/reach_node.hpp"
 
 namespace py = pybind11;
 
@@ -43,12 +44,44 @@ void bind_nodes(py::module_& m) {
            "start_utime < 0: go on from the process's newest lock-step utime; log: an EventLog that records every "
            "message from power-on, stamped with the simulated clock.")
       .def("publish_calibration", &LockstepDriver::publish_calibration, py::arg("joints"))
+      .def("deliver", &LockstepDriver::deliver, "Dispatches every message pending on the bus now.")
+      .def("announce_state", &LockstepDriver::announce_state,
+           "Publishes the current joint state again, for a node that has just joined the bus.")
       .def_property_readonly("utime", &LockstepDriver::utime, "The simulated clock now [us].")
       .def_property_readonly("message_counts", &LockstepDriver::message_counts,
                              "Messages published on the bus so far, by channel.")
       .def_property_readonly("sim_node_counters", [](const LockstepDriver& d) { return d.sim_node().counters(); })
       .def_property_readonly("bus", &LockstepDriver::bus, py::return_value_policy::reference_internal,
                              "The bus (an LcmBus): other in-process nodes publish and subscribe on it.");
+  py::class_<nodes::ReachNodeCounters>(m, "ReachNodeCounters")
+      .def_readonly("joint_states", &nodes::ReachNodeCounters::joint_states)
+      .def_readonly("hands", &nodes::ReachNodeCounters::hands)
+      .def_readonly("imus", &nodes::ReachNodeCounters::imus)
+      .def_readonly("ignored_imus", &nodes::ReachNodeCounters::ignored_imus)
+      .def_readonly("commands", &nodes::ReachNodeCounters::commands)
+      .def_readonly("invalid", &nodes::ReachNodeCounters::invalid)
+      .def_readonly("watchdog_trips", &nodes::ReachNodeCounters::watchdog_trips)
+      .def_property_readonly("stale_messages", &nodes::ReachNodeCounters::stale_messages);
+  py::class_<nodes::ReachNode>(m, "ReachNode",
+                               "nico-reach's node on a lock-step robot's bus: it takes NICO_JOINT_STATE, NICO_IMU "
+                               "and NICO_HAND, runs one iteration of `controller` per tick(), and publishes "
+                               "NICO_JOINT_COMMAND and NICO_REACH_STATUS, judging freshness by the simulated clock.")
+      .def(py::init([](control::ReachController& controller, LockstepDriver& robot, std::vector<std::string> joints,
+                       std::vector<std::string> neck_joints, bool integrate_commands) {
+             nodes::ReachNodeOptions options;
+             options.joints = std::move(joints);
+             options.neck_joints = std::move(neck_joints);
+             options.integrate_commands = integrate_commands;
+             options.clock = [&robot] { return robot.utime(); };
+             return std::make_unique<nodes::ReachNode>(controller, robot.bus(), options);
+           }),
+           py::arg("controller"), py::arg("robot"), py::arg("joints"), py::arg("neck_joints"),
+           py::arg("integrate_commands") = true, py::keep_alive<1, 2>(), py::keep_alive<1, 3>())
+      .def("tick", &nodes::ReachNode::tick, py::arg("utime"))
+      .def_property_readonly("last_tick", &nodes::ReachNode::last_tick, py::return_value_policy::copy)
+      .def_property_readonly("holding", &nodes::ReachNode::holding)
+      .def_property_readonly("counters", &nodes::ReachNode::counters, py::return_value_policy::copy)
+      .def_property_readonly("last_error", &nodes::ReachNode::last_error);
   m.def("process_message_counts", &LockstepDriver::process_message_counts,
         "Messages published on every lock-step bus of this process so far, by channel.");
 }

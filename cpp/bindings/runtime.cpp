@@ -32,6 +32,9 @@ void bind_loop_and_drivers(py::module_& m) {
   m.attr("SCENE_COMMAND_CHANNEL") = kSceneCommandChannel;
   m.attr("STEREO_CHANNEL") = kStereoChannel;
   m.attr("LOOP_STATS_CHANNEL") = kLoopStatsChannel;
+  m.attr("TARGET_CHANNEL") = kTargetChannel;
+  m.attr("HAND_CHANNEL") = kHandChannel;
+  m.attr("REACH_STATUS_CHANNEL") = kReachStatusChannel;
 
   py::class_<FreshnessOptions>(m, "FreshnessOptions")
       .def(py::init<>())

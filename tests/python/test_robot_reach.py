@@ -127,3 +127,21 @@ def test_after_a_head_turn_the_gyro_compensated_reach_lands_closer(reacher):
     assert np.all(errors["EVERY_TICK"] < 1.5 * np.array(translation) + 5.0)
     # the head turned back to where the model was learned
     assert np.allclose(reacher.gyro.neck_deg(), reacher.neck_reference_deg, atol=1.0)
+
+
+def test_on_the_lock_step_bus_the_reach_nodes_commands_are_what_the_simulator_obeys(reacher):
+    arm = ArmKinematics()
+    _, postures = reaching.visible_targets(
+        arm, vision.peripheral_rig_from_model(320, 240), 1, np.random.default_rng(8), border_margin_px=30.0
+    )
+    bus = reacher.lockstep
+    assert bus is not None and reacher.robot.transport == "lcm-lockstep"
+    before, obeyed = dict(bus.message_counts), bus.sim_node_counters.joint_commands
+    result = reacher.reach(target_positions(arm, postures)[0])
+    counts = bus.message_counts
+    sent = counts["NICO_JOINT_COMMAND"] - before.get("NICO_JOINT_COMMAND", 0)
+    assert sent > 0 and bus.sim_node_counters.joint_commands - obeyed == sent
+    assert counts["NICO_REACH_STATUS"] - before.get("NICO_REACH_STATUS", 0) == result["ticks"]
+    # the hand seen, or carried on from its last sighting while hidden
+    assert counts["NICO_HAND"] - before.get("NICO_HAND", 0) >= result["feedback_ticks"] > 0
+    assert bus.sim_node_counters.rejected == 0 and result["error_mm"] < 5.0

@@ -88,6 +88,11 @@ void LockstepDriver::tick() {
   driver_->tick();
 }
 
+void LockstepDriver::announce_state() {
+  node_->republish_joint_state();
+  deliver();
+}
+
 void LockstepDriver::publish_calibration(const drivers::CalibratedJoints& joints) {
   driver_->publish_calibration(joints);
   deliver();

@@ -53,6 +53,12 @@ class LockstepDriver : public drivers::MotorDriver {
 
   /// Publishes a calibration: the simulator node then reports calibrated positions and obeys joint_command_t.
   void publish_calibration(const drivers::CalibratedJoints& joints);
+  /// Dispatches every message pending on the bus (what another in-process node published) now, not at the next
+  /// tick.
+  void deliver();
+  /// Publishes the current joint state again, for a node that has just joined the bus (as nico-sim's first
+  /// state is for a driver that connects).
+  void announce_state();
   /// The simulated clock now [us].
   int64_t utime() const { return utime_; }
   runtime::LcmBus& bus() { return *bus_; }
@@ -65,8 +71,6 @@ class LockstepDriver : public drivers::MotorDriver {
   static int64_t process_utime();
 
  private:
-  void deliver();
-
   sim::Simulator& sim_;
   int64_t tick_us_;
   int64_t utime_;

@@ -85,14 +85,17 @@ ReachNode::ReachNode(control::ReachController& controller, runtime::LcmBus& bus,
                                 "controller drives " + std::to_string(controller_.num_joints()));
   if (options_.watchdog_us <= 0) throw std::invalid_argument("reach node: the watchdog timeout must be > 0");
   using Bytes = std::vector<uint8_t>;
-  bus_.subscribe(runtime::kJointStateChannel, [this](const std::string&, const Bytes& b) { on_joint_state(b); });
-  bus_.subscribe(runtime::kTargetChannel, [this](const std::string&, const Bytes& b) { on_target(b); });
-  bus_.subscribe(runtime::kHandChannel, [this](const std::string&, const Bytes& b) { on_hand(b); });
-  bus_.subscribe(runtime::kStereoChannel, [this](const std::string&, const Bytes& b) { on_stereo(b); });
-  bus_.subscribe(runtime::kImuChannel, [this](const std::string&, const Bytes& b) { on_imu(b); });
+  subscriptions_ = {
+      bus_.subscribe(runtime::kJointStateChannel, [this](const std::string&, const Bytes& b) { on_joint_state(b); }),
+      bus_.subscribe(runtime::kTargetChannel, [this](const std::string&, const Bytes& b) { on_target(b); }),
+      bus_.subscribe(runtime::kHandChannel, [this](const std::string&, const Bytes& b) { on_hand(b); }),
+      bus_.subscribe(runtime::kStereoChannel, [this](const std::string&, const Bytes& b) { on_stereo(b); }),
+      bus_.subscribe(runtime::kImuChannel, [this](const std::string&, const Bytes& b) { on_imu(b); })};
 }
 
-ReachNode::~ReachNode() = default;
+ReachNode::~ReachNode() {
+  for (const int s : subscriptions_) bus_.unsubscribe(s);
+}
 
 void ReachNode::set_stereo_rig(const vision::StereoRig& rig) {
   rig_ = rig;

@@ -60,8 +60,8 @@ struct ReachNodeCounters : runtime::RejectionCounts {
 
 class ReachNode {
  public:
-  /// Subscribes on `bus`; `controller` and `bus` must outlive the node. The controller's joints are
-  /// options.joints; throws std::invalid_argument if their number differs.
+  /// Subscribes on `bus` until destroyed; `controller` and `bus` must outlive the node. The controller's joints
+  /// are options.joints; throws std::invalid_argument if their number differs.
   ReachNode(control::ReachController& controller, runtime::LcmBus& bus, ReachNodeOptions options = {});
   ~ReachNode();
 
@@ -103,6 +103,7 @@ class ReachNode {
   std::unique_ptr<vision::StereoPipeline> pipeline_;  // for the frames' resolution
   std::unique_ptr<nico_lcm::stereo_image_t> pending_pair_;
   control::ReachTick last_;
+  std::vector<int> subscriptions_;
   bool holding_ = true;  // until the first joint state
   ReachNodeCounters counters_;
   std::string last_error_;

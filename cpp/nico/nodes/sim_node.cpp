@@ -10,6 +10,7 @@
 #include <nico_lcm/motor_command_t.hpp>
 #include <nico_lcm/motor_info_t.hpp>
 #include <nico_lcm/scene_command_t.hpp>
+#include <stdexcept>
 
 #include "nico/runtime/calibration_message.hpp"
 #include "nico/runtime/channels.hpp"
@@ -192,7 +193,8 @@ void SimNode::publish_state(int64_t utime) {
     state.stalled.push_back(motors.stalled(j));
     previous_counts_[j] = counts;
   }
-  publish(bus_, runtime::kJointStateChannel, state);
+  last_state_ = runtime::encode_message(state);
+  bus_.publish(runtime::kJointStateChannel, last_state_.data(), last_state_.size());
 
   nico_lcm::imu_t imu;
   imu.utime = utime;
@@ -202,6 +204,11 @@ void SimNode::publish_state(int64_t utime) {
     imu.linear_acceleration[i] = 0.0;
   }
   publish(bus_, runtime::kImuChannel, imu);
+}
+
+void SimNode::republish_joint_state() {
+  if (last_state_.empty()) throw std::logic_error("sim node: no joint state published yet");
+  bus_.publish(runtime::kJointStateChannel, last_state_.data(), last_state_.size());
 }
 
 void SimNode::publish_motor_info(int64_t utime) {

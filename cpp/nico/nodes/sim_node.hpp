@@ -56,6 +56,8 @@ class SimNode {
   void tick(int64_t utime);
   /// Publishes NICO_JOINT_STATE and NICO_IMU for the current state.
   void publish_state(int64_t utime);
+  /// Publishes the last NICO_JOINT_STATE again, unchanged (for a node that has just joined the bus).
+  void republish_joint_state();
   void publish_motor_info(int64_t utime);
   /// From now on joint_state_t carries calibrated positions and joint_command_t is obeyed.
   void set_calibration(const drivers::CalibratedJoints& joints);
@@ -81,6 +83,7 @@ class SimNode {
   std::vector<int64_t> commanded_utime_;  // per joint: utime of its newest joint command; -1: not watched
   std::optional<drivers::CalibratedJoints> calibration_;
   std::vector<int64_t> previous_counts_;
+  std::vector<uint8_t> last_state_;  // the last NICO_JOINT_STATE published, encoded
   std::vector<TickHook> hooks_;
   SimNodeCounters counters_;
   std::string last_error_;

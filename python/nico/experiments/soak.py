@@ -100,7 +100,8 @@ class _TimedController:
 
 
 class TimedReacher(RobotReacher):
-    """RobotReacher whose vision and controller calls are timed per tick (the reach itself unchanged)."""
+    """RobotReacher whose vision and controller calls (on a lock-step robot: the reach node's steps) are
+    timed per tick (the reach itself unchanged)."""
 
     def __init__(self, robot, net: Rbfn, clock: TickClock):
         super().__init__(robot, net)
@@ -108,7 +109,14 @@ class TimedReacher(RobotReacher):
         self.pipelines = {w: _TimedPipeline(p, clock) for w, p in self.pipelines.items()}
 
     def _controller(self):
-        return _TimedController(super()._controller(), self.clock)
+        controller = super()._controller()
+        return controller if self.lockstep is not None else _TimedController(controller, self.clock)
+
+    def _node_step(self, hand):
+        start = time.perf_counter()
+        out = super()._node_step(hand)
+        self.clock.end_tick(time.perf_counter() - start)
+        return out
 
 
 def prepare(config: SoakConfig) -> tuple[TimedReacher, TickClock, dict]:

@@ -8,6 +8,11 @@ aimed at the line from the shoulder, as the forward model places it, through the
 settings). Neck-gyro compensation (§5.1) is on: after the head turned (``reach(..., neck_turn_deg=...)``)
 the target and the seen hand, perceived in the turned eyes, are rotated into the frame the model learned by
 the gyro's integral over the turn (the C++ HeadCompensator). Scored by the true hand, shoulder and target.
+
+On a lock-step robot (nico.robot.transport) the controller runs inside nico-reach's node on the robot's bus:
+the node takes the joint state and the gyro from the simulator node, the seen hand from NICO_HAND, and
+publishes the joint commands the simulator node obeys. The target, with its two sightings, is given to the
+controller directly (point3_t carries one).
 """
 
 from __future__ import annotations
@@ -15,9 +20,10 @@ from __future__ import annotations
 import dataclasses
 from collections.abc import Mapping
 
+import nico_lcm
 import numpy as np
 
-from nico._core import sim
+from nico._core import nodes, runtime, sim
 from nico.body.kinematics import (
     ArmKinematics,
     eye_from_world,
@@ -77,6 +83,9 @@ class RobotReacher:
         self.config = config or RobotReachConfig()
         self.body = robot.description
         self.renderer = sim.CameraRenderer(robot.sim.world)
+        #: The lock-step bus's robot, whose bus a reach node joins for every reach; None: direct calls.
+        self.lockstep = robot.motors if isinstance(robot.motors, nodes.LockstepDriver) else None
+        self._node: nodes.ReachNode | None = None
         self.index = [robot.driver.joint_index(n) for n in self.body.arm_joints]
         ranges = {j.name: (j.range_min, j.range_max) for j in robot.sim.world.joints}
         self.limits = np.degrees([ranges[n] for n in self.body.arm_joints])
@@ -178,10 +187,42 @@ class RobotReacher:
             self.robot.tick()
         return eye_from_world(self.robot.sim.world, self.body.left_camera), self.robot.sim.truth
 
+    def _begin(self, controller: control.ReachController) -> None:
+        """On a lock-step robot, nico-reach's node runs ``controller`` on its bus until _end()."""
+        if self.lockstep is not None:
+            self._node = nodes.ReachNode(
+                controller, self.lockstep, self.body.arm_joints, self.gyro.neck_joints
+            )
+            self.lockstep.announce_state()
+
+    def _end(self) -> None:
+        self._node = None  # it leaves the bus
+
+    def _node_tick(self, hand: np.ndarray | None) -> control.ReachTick:
+        """One tick of the reach node (_node_step), then of the robot: the command reaches the simulator
+        node, whose joint state and gyro sample the reach node takes."""
+        tick = self._node_step(hand)
+        self.robot.tick()
+        return tick
+
+    def _node_step(self, hand: np.ndarray | None) -> control.ReachTick:
+        """The seen hand on NICO_HAND, then the reach node's iteration (from its θ~) and its command."""
+        robot = self.lockstep
+        if hand is not None:
+            seen = nico_lcm.point3_t()
+            seen.utime, seen.frame, seen.valid = robot.utime, "left_eye", True
+            seen.position = [float(v) / 1000.0 for v in hand]
+            robot.bus.publish(runtime.HAND_CHANNEL, seen.encode())
+        robot.deliver()
+        self._node.tick(robot.utime)
+        return self._node.last_tick
+
     def _tick(
         self, controller: control.ReachController, hand: np.ndarray | None, theta: np.ndarray | None = None
     ) -> control.ReachTick:
         """One control tick from ``theta`` (the encoders' θ unless given), the motors following."""
+        if self._node is not None:
+            return self._node_tick(hand)
         tick = controller.tick(self.theta_deg() if theta is None else theta, hand)
         if tick.moved:
             command = dict(zip(self.body.arm_joints, np.radians(tick.command), strict=True))
@@ -209,6 +250,7 @@ class RobotReacher:
         theta = self.theta_deg()
         controller = self._controller()
         controller.set_target(*seen)
+        self._begin(controller)
         # the hand last seen [mm] and f~ there: while it is hidden, f~ carries it on from there
         sighting, fine = None, False
         while ticks < c.max_ticks:
@@ -224,6 +266,7 @@ class RobotReacher:
             ticks += 1
             if tick.state != control.ReachState.REACHING:
                 break
+        self._end()
         frame, truth = self._settled_truth()
         error = np.linalg.norm(to_eye_mm(frame, truth.hand()) - to_eye_mm(frame, target_world_m))
         return {
@@ -252,6 +295,7 @@ class RobotReacher:
             max_steps=self.config.max_point_ticks,
         )
         controller.set_target(seen[0])
+        self._begin(controller)
         # Blind, θ~ integrates the commands as in Table 4.1: stepping from the encoders instead, the
         # shoulder-only phase's sub-degree steps vanish in the servos' steady-state error under gravity.
         theta = self.theta_deg()
@@ -260,6 +304,7 @@ class RobotReacher:
             if not tick.moved:
                 break
             theta = tick.command
+        self._end()
         _, truth = self._settled_truth()
         angle = control.pointing_angle(
             truth.site_position(self.body.shoulder_site), truth.hand(), target_world_m

@@ -120,6 +120,13 @@ def _develop_headline(r: dict) -> dict:
     return {"develop_quick_wall_s": round(r["measured_wall_s"], 2)}
 
 
+def _transport_headline(r: dict) -> dict:
+    return {
+        "transport_lockstep_over_direct": r["lockstep_over_direct"],
+        "transport_messages": r["messages_total"],
+    }
+
+
 BENCHMARKS: dict[str, Benchmark] = {
     "rbfn": Benchmark(_rbfn_arguments, _rbfn_headline, "bench_rbfn.py"),
     "reach": Benchmark(lambda q: ["--duration", "4" if q else "20"], _reach_headline, "bench_reach.py"),
@@ -134,6 +141,11 @@ BENCHMARKS: dict[str, Benchmark] = {
     ),
     "ols": Benchmark(_ols_command, _ols_headline),
     "develop": Benchmark(_develop_command, _develop_headline),
+    "transport": Benchmark(
+        lambda q: ["--repeats", "1", "--stages", "calibrate,cameras,babble"] if q else [],
+        _transport_headline,
+        "bench_transport.py",
+    ),
 }
 
 
