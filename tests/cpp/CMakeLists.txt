@@ -16,6 +16,8 @@ target_link_libraries(test_runtime PRIVATE nico::runtime)
 
 nico_add_gtest(test_sim_node runtime/test_sim_node.cpp)
 target_link_libraries(test_sim_node PRIVATE nico::sim_nodes)
+nico_add_gtest(test_lockstep_driver nodes/test_lockstep_driver.cpp)
+target_link_libraries(test_lockstep_driver PRIVATE nico::sim_nodes)
 
 nico_add_gtest(test_body body/test_robot_description.cpp)
 target_link_libraries(test_body PRIVATE nico::sim)

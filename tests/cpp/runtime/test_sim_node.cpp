@@ -29,42 +29,6 @@ drivers::CalibrationPlan nico_plan(const drivers::JointTable& table) {
       body::RobotDescription::load(std::string(NICO_SOURCE_DIR) + "/models/nico/robot.toml"), table);
 }
 
-/// Lock-step over LCM in one thread: each tick delivers pending commands to the node, steps the
-/// node's simulator one tick (which publishes the state), then lets the LCM driver read it.
-class SteppedLcmDriver : public drivers::MotorDriver {
- public:
-  SteppedLcmDriver(runtime::LcmBus& bus, nodes::SimNode& node) : bus_(bus), node_(node), inner_(bus, options(node)) {}
-  int num_joints() const override { return inner_.num_joints(); }
-  std::string joint_name(int j) const override { return inner_.joint_name(j); }
-  double counts_per_unit(int j) const override { return inner_.counts_per_unit(j); }
-  double max_effort(int j) const override { return inner_.max_effort(j); }
-  drivers::EncoderReading read(int j) override { return inner_.read(j); }
-  void command(int j, int64_t t, double v, double e) override { inner_.command(j, t, v, e); }
-  bool stalled(int j) override { return inner_.stalled(j); }
-  void stop(int j) override { inner_.stop(j); }
-  void stop_all() override { inner_.stop_all(); }
-  void tick() override {
-    while (bus_.handle(0)) {
-    }
-    node_.tick(runtime::now_utime());
-    inner_.tick();
-  }
-  runtime::LcmMotorDriver& inner() { return inner_; }
-
- private:
-  static runtime::LcmMotorDriverOptions options(nodes::SimNode& node) {
-    runtime::LcmMotorDriverOptions o;
-    o.connect_hook = [&node] {
-      node.publish_motor_info(runtime::now_utime());
-      node.publish_state(runtime::now_utime());
-    };
-    return o;
-  }
-  runtime::LcmBus& bus_;
-  nodes::SimNode& node_;
-  runtime::LcmMotorDriver inner_;
-};
-
 template <class Message>
 void publish(runtime::LcmBus& bus, const std::string& channel, const Message& msg) {
   const auto bytes = runtime::encode_message(msg);
@@ -78,27 +42,6 @@ sim::SimOptions seeded(uint64_t seed) {
 }
 
 }  // namespace
-
-TEST(SimNode, CalibrationOverLcmMatchesInProcess) {
-  const auto table = drivers::JointTable::load_csv(kJoints);
-  sim::Simulator local(kScene, seeded(5));
-  const auto expected = drivers::calibrate(local.motors(), table, nico_plan(table));
-
-  sim::Simulator remote(kScene, seeded(5));
-  runtime::LcmBus bus("memq://");
-  nodes::SimNode node(remote, bus);
-  SteppedLcmDriver driver(bus, node);
-  EXPECT_EQ(driver.num_joints(), 21);
-  const auto result = drivers::calibrate(driver, table, nico_plan(table));
-  for (const auto& joint : expected.joints.joints())
-    EXPECT_EQ(result.joints.at(joint.name).reference_counts, joint.reference_counts) << joint.name;
-  EXPECT_EQ(node.counters().rejected(), 0) << node.last_error();
-
-  driver.inner().publish_calibration(result.joints);
-  driver.tick();
-  EXPECT_TRUE(node.calibrated());
-  EXPECT_TRUE(driver.inner().robot_calibrated());
-}
 
 TEST(SimNode, RejectsStaleOutOfOrderAndUncalibratedCommands) {
   sim::Simulator s(kScene);
