@@ -6,6 +6,7 @@ function(nico_add_gtest name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE NICO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # nico_models.hpp
   # PRE_TEST: discover at ctest time, so building never runs the tests
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST)
 endfunction()

@@ -7,33 +7,19 @@
 #include <string>
 #include <vector>
 
-#include "nico/body/robot_description.hpp"
 #include "nico/drivers/calibration.hpp"
 #include "nico/nodes/lockstep_driver.hpp"
 #include "nico/runtime/channels.hpp"
 #include "nico/runtime/event_log.hpp"
 #include "nico/runtime/message_codec.hpp"
 #include "nico/sim/sim_motor_driver.hpp"
+#include "nico_models.hpp"
 
 using namespace nico;
-
-namespace {
-
-const std::string kScene = std::string(NICO_SOURCE_DIR) + "/models/nico/scene_reach.xml";
-const std::string kJoints = std::string(NICO_SOURCE_DIR) + "/models/nico/joints.csv";
-
-drivers::CalibrationPlan nico_plan(const drivers::JointTable& table) {
-  return drivers::CalibrationPlan::from_description(
-      body::RobotDescription::load(std::string(NICO_SOURCE_DIR) + "/models/nico/robot.toml"), table);
-}
-
-sim::SimOptions seeded(uint64_t seed) {
-  sim::SimOptions o;
-  o.seed = seed;
-  return o;
-}
-
-}  // namespace
+using test::kJoints;
+using test::kScene;
+using test::nico_plan;
+using test::seeded;
 
 TEST(LockstepDriver, CalibrationOverTheBusMatchesTheSimulatorsOwnDriver) {
   const auto table = drivers::JointTable::load_csv(kJoints);

@@ -16,29 +16,20 @@
 #include "nico/runtime/lcm_motor_driver.hpp"
 #include "nico/runtime/message_codec.hpp"
 #include "nico/sim/sim_motor_driver.hpp"
+#include "nico_models.hpp"
 
 using namespace nico;
+using test::kJoints;
+using test::kScene;
+using test::nico_plan;
+using test::seeded;
 
 namespace {
-
-const std::string kScene = std::string(NICO_SOURCE_DIR) + "/models/nico/scene_reach.xml";
-const std::string kJoints = std::string(NICO_SOURCE_DIR) + "/models/nico/joints.csv";
-/// Nico's safe calibration order (models/nico/robot.toml) for the joints of `table`.
-drivers::CalibrationPlan nico_plan(const drivers::JointTable& table) {
-  return drivers::CalibrationPlan::from_description(
-      body::RobotDescription::load(std::string(NICO_SOURCE_DIR) + "/models/nico/robot.toml"), table);
-}
 
 template <class Message>
 void publish(runtime::LcmBus& bus, const std::string& channel, const Message& msg) {
   const auto bytes = runtime::encode_message(msg);
   bus.publish(channel, bytes.data(), bytes.size());
-}
-
-sim::SimOptions seeded(uint64_t seed) {
-  sim::SimOptions o;
-  o.seed = seed;
-  return o;
 }
 
 }  // namespace

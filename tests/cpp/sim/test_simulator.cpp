@@ -8,26 +8,17 @@
 #include "nico/sim/mujoco_errors.hpp"
 #include "nico/sim/sim_motor_driver.hpp"
 #include "nico/sim/simulator.hpp"
+#include "nico_models.hpp"
 
 using namespace nico;
 using sim::SimOptions;
 using sim::Simulator;
+using test::kJoints;
+using test::kScene;
+using test::nico_plan;
+using test::seeded;
 
 namespace {
-
-const std::string kScene = std::string(NICO_SOURCE_DIR) + "/models/nico/scene_reach.xml";
-const std::string kJoints = std::string(NICO_SOURCE_DIR) + "/models/nico/joints.csv";
-/// Nico's safe calibration order (models/nico/robot.toml) for the joints of `table`.
-drivers::CalibrationPlan nico_plan(const drivers::JointTable& table) {
-  return drivers::CalibrationPlan::from_description(
-      body::RobotDescription::load(std::string(NICO_SOURCE_DIR) + "/models/nico/robot.toml"), table);
-}
-
-SimOptions seeded(uint64_t seed) {
-  SimOptions options;
-  options.seed = seed;
-  return options;
-}
 
 bool any_commanded(sim::SimMotorDriver& motors) {
   for (int j = 0; j < motors.num_joints(); ++j)
