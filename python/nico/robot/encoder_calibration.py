@@ -12,6 +12,7 @@ import numpy as np
 
 from nico._core import drivers, sim
 from nico.core.robot_description import NICO, RobotDescription
+from nico.robot import transport
 
 
 def joint_table(path: str | Path | None = None, robot: RobotDescription = NICO) -> drivers.JointTable:
@@ -101,12 +102,13 @@ def run_trial(
     options: drivers.CalibrationOptions | None = None,
     progress: Callable[[drivers.CalibrationProgress], None] | None = None,
 ) -> dict:
-    """One power-on (offsets drawn from `seed`) and calibration, checked against ground truth:
+    """One power-on (offsets drawn from `seed`) and calibration over the default transport, checked against
+    ground truth:
     each joint's reference in the motor's true frame (reference minus that power-on's offset)
     and its calibrated-position error [counts]."""
     table = table or joint_table()
     robot = simulator(scene, seed)
-    result = calibrate(robot.motors, table, options, progress=progress)
+    result = calibrate(transport.motor_driver(robot), table, options, progress=progress)
     offsets = dict(zip(robot.motors.joint_names, robot.truth.encoder_offsets(), strict=True))
     errors = angle_errors_counts(robot, result.joints)
     rows = joint_rows(result, table)
