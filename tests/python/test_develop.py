@@ -46,6 +46,17 @@ def test_every_stage_writes_its_metrics(run):
     assert "own babbling" in peers["perception"]
 
 
+def test_the_robot_is_commanded_over_the_lock_step_bus(run):
+    _, metrics = run
+    assert metrics["transport"] == "lcm-lockstep"
+    stages = metrics["stages"]
+    per_stage = sum(s["messages"].get("NICO_JOINT_STATE", 0) for s in stages.values())
+    assert metrics["messages"]["NICO_JOINT_STATE"] == per_stage > 0
+    assert stages["calibrate"]["messages"]["NICO_MOTOR_COMMAND"] > 0
+    assert stages["reach"]["messages"]["NICO_JOINT_COMMAND"] > 0  # the reach node's
+    assert stages["train"]["messages"] == {}  # no robot moves while the model is fitted
+
+
 def test_the_report_shows_the_metrics_files_numbers(run):
     folder, metrics = run
     page = (folder / "report.html").read_text()
@@ -173,8 +184,8 @@ def test_the_reports_clips_play_in_headless_chromium(run, tmp_path):
 
 @pytest.mark.slow
 def test_the_clips_change_no_metric(run, tmp_path):
-    """The run again from babbling on without clips, on the same calibrations (the cameras stage's OpenCV
-    calibration may differ in its last digits from run to run): every metric the same but the times."""
+    """The run again from babbling on without clips, on the same calibrations: every metric the same but the
+    times."""
     folder, metrics = run
     again = tmp_path / "again"
     again.mkdir()

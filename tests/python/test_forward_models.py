@@ -68,7 +68,9 @@ def test_gp_ard_finds_the_irrelevant_joint_and_its_gradient_is_the_posterior_mea
     truth = np.column_stack([100 * np.sin(r[:, 0]), 100 * np.cos(r[:, 1]), 50 * r[:, 0]])
     assert np.abs(np.array([model.predict(t) for t in test]) - truth).max() < 1.0
     q = test[0]
-    np.testing.assert_allclose(model.jacobian(q), finite_difference_jacobian(model, q), atol=1e-5)
+    # The fitted noise may sit at its 1e-8 bound, leaving ~1e-9 mm of round-off in each prediction: a 0.01°
+    # step keeps it out of the difference quotient, whose truncation error at length scales > 100° is ~1e-8.
+    np.testing.assert_allclose(model.jacobian(q), finite_difference_jacobian(model, q, step=1e-2), atol=1e-5)
 
 
 def test_knn_local_linear_reproduces_a_linear_map_exactly():

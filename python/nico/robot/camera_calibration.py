@@ -256,7 +256,15 @@ def calibrate(
     ``k1_rel_error``, ``k2_rel_error`` (max over the cameras). With keep_images, ``images`` holds the
     first mono view per camera and the first stereo pair.
     """
-    config = config or CalibrationConfig()
+    threads = cv2.getNumThreads()
+    cv2.setNumThreads(1)  # OpenCV's threads sum in no fixed order: with one, a seed fixes the calibration
+    try:
+        return _calibrate(config or CalibrationConfig(), on_view, keep_images)
+    finally:
+        cv2.setNumThreads(threads)
+
+
+def _calibrate(config: CalibrationConfig, on_view: Callable[[], None] | None, keep_images: bool) -> dict:
     start = time.perf_counter()
     rng = np.random.default_rng(config.seed)
     board = BoardScene(config)
