@@ -1,7 +1,8 @@
 """Pointing events on LCM (``nico_lcm.pointing_event_t`` on ``NICO_POINTING``): the robot announces when a
 point starts, completes and is retracted, and the joint-attention module times its head-pose sample from the
-completion it receives (§6.3.1: the pose 2 s after pointing completes). In process the bus is ``memq://``;
-with a ``udpm://`` URL the same events reach a joint-attention module in another process.
+completion it receives (§6.3.1: the pose 2 s after pointing completes). In process the bus is ``memq://``, or
+a lock-step robot's own bus; with a ``udpm://`` URL the same events reach a joint-attention module in another
+process.
 """
 
 from __future__ import annotations
@@ -9,6 +10,8 @@ from __future__ import annotations
 import lcm
 import nico_lcm
 import numpy as np
+
+from nico.robot.message_bus import Bus, dispatch_pending
 
 CHANNEL = "NICO_POINTING"
 START, COMPLETE, RETRACT = (
@@ -19,11 +22,11 @@ START, COMPLETE, RETRACT = (
 
 
 class PointingEvents:
-    """Both ends of the pointing-event stream on one LCM bus: ``publish`` (the robot), ``completion_s`` (the
-    joint-attention module, from what it received)."""
+    """Both ends of the pointing-event stream on one LCM bus (``bus``, else a new one at ``url``): ``publish``
+    (the robot), ``completion_s`` (the joint-attention module, from what it received)."""
 
-    def __init__(self, url: str = "memq://"):
-        self.bus = lcm.LCM(url)
+    def __init__(self, url: str = "memq://", bus: Bus | None = None):
+        self.bus = bus if bus is not None else lcm.LCM(url)
         received: list[nico_lcm.pointing_event_t] = []
         self.received = received
         # The handler must not hold self: a cycle through an LCM subscription makes Python's garbage
@@ -44,8 +47,7 @@ class PointingEvents:
 
     def completion_s(self, episode: int) -> float:
         """When the received stream says episode ``episode``'s point completed [s]; LookupError if not yet."""
-        while self.bus.handle_timeout(0) > 0:
-            pass
+        dispatch_pending(self.bus)
         for msg in reversed(self.received):
             if msg.episode == episode and msg.event == COMPLETE:
                 return msg.utime / 1e6
