@@ -63,6 +63,7 @@ def experiment(run: ExperimentRun, out: str | None, as_json: bool) -> None:
     from nico.core.paths import source_commit
     from nico.experiments import comparisons, reproduction, sweeps
     from nico.experiments.thesis import Context, run_experiments
+    from nico.robot import transport
 
     names = list(EXPERIMENTS) if run.name == "all" else [SUMMARIES.get(run.name, run.name)]
     if names[0] not in EXPERIMENTS:
@@ -102,7 +103,8 @@ def experiment(run: ExperimentRun, out: str | None, as_json: bool) -> None:
         "date": datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d %H:%M UTC"),
         "wall_s": time.perf_counter() - start,
         "machine": f"{os.cpu_count()} cores, load average {load:.1f} at the start",
-        "executor": _describe(run.workers, run.dask_scheduler),
+        "executor": f"{_describe(run.workers, run.dask_scheduler)}; the robot over {transport.default()}",
+        "transport": transport.default(),
         "mode": "Quick run (--quick): small sets, few seeds and targets; not the thesis's sizes."
         if run.quick
         else "Full run.",
