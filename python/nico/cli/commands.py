@@ -3,6 +3,6 @@
 
 from __future__ import annotations
 
-from nico.cli import attend, attention, babble, bench, calibrate, develop, experiment, reach, soak
+from nico.cli import attend, attention, babble, bench, calibrate, develop, experiment, launch, reach, soak
 
-RECORDING = (calibrate, babble, reach, attention, attend, develop, experiment, soak, bench)
+RECORDING = (calibrate, babble, reach, attention, attend, develop, experiment, soak, bench, launch)
