@@ -77,12 +77,12 @@ void print_json(const nico::runtime::LoopStatistics& s, const nico::nodes::Reach
   const auto& t = node.last_tick();
   std::ostringstream out;
   out << std::setprecision(6) << "{\"node\": \"nico-reach\", \"ticks\": " << s.ticks
-      << ", \"deadline_misses\": " << s.deadline_misses << ", \"tick_compute_p50_ms\": " << s.compute_p50 * 1e3
-      << ", \"tick_compute_p99_ms\": " << s.compute_p99 * 1e3 << ", \"tick_compute_max_ms\": " << s.compute_max * 1e3
-      << ", \"loop_jitter_p99_ms\": " << s.jitter_p99 * 1e3 << ", \"stale_messages\": " << c.stale_messages()
-      << ", \"stale\": " << c.stale << ", \"out_of_order\": " << c.out_of_order
-      << ", \"from_future\": " << c.from_future << ", \"invalid\": " << c.invalid
-      << ", \"joint_states\": " << c.joint_states << ", \"targets\": " << c.targets
+      << ", \"lockstep_ticks\": " << c.ticks << ", \"deadline_misses\": " << s.deadline_misses
+      << ", \"tick_compute_p50_ms\": " << s.compute_p50 * 1e3 << ", \"tick_compute_p99_ms\": " << s.compute_p99 * 1e3
+      << ", \"tick_compute_max_ms\": " << s.compute_max * 1e3 << ", \"loop_jitter_p99_ms\": " << s.jitter_p99 * 1e3
+      << ", \"stale_messages\": " << c.stale_messages() << ", \"stale\": " << c.stale
+      << ", \"out_of_order\": " << c.out_of_order << ", \"from_future\": " << c.from_future
+      << ", \"invalid\": " << c.invalid << ", \"joint_states\": " << c.joint_states << ", \"targets\": " << c.targets
       << ", \"rejected_targets\": " << c.rejected_targets << ", \"hands\": " << c.hands
       << ", \"stereo_pairs\": " << c.stereo_pairs << ", \"hands_seen\": " << c.hands_seen << ", \"imus\": " << c.imus
       << ", \"ignored_imus\": " << c.ignored_imus << ", \"head_reanchors\": " << controller.head().reanchors()
@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
   double kappa_threshold = nico::control::TruncationOptions{}.kappa_threshold;
   double fine_switch_mm = 0.0;
   nico::control::FinePhaseOptions fine;
-  bool quiet = false, json = false, pointing = false, from_encoders = false;
+  bool quiet = false, json = false, pointing = false, from_encoders = false, lockstep = false;
   nico::control::ItgaOptions itga;
   itga.max_steps = 300;
   CLI::App app(
@@ -206,6 +206,10 @@ int main(int argc, char** argv) {
   app.add_flag("--from-encoders", from_encoders,
                "step every tick from the measured NICO_JOINT_STATE instead of theta~ (servos that sag short of "
                "their commands then cancel the small steps near the target)");
+  app.add_flag("--lockstep", lockstep,
+               "tick once per NICO_TICK (tick_t), at its utime, instead of at --rate on the wall clock: driven by a "
+               "lock-step simulation, or by a log played back (lcm-logplayer); freshness is judged against the newest "
+               "time heard of");
   app.add_flag("--quiet", quiet, "no start, watchdog and end reports on stdout");
   nico::apps::add_json(app, json, "timing in ms, counters, final state");
   if (const auto exit_code = nico::apps::parse_command_line(app, argc, argv)) return *exit_code;
@@ -270,12 +274,17 @@ int main(int argc, char** argv) {
     node_options.watchdog_us = static_cast<int64_t>(watchdog * 1e6);
     node_options.retarget_mm = retarget_mm;
     node_options.integrate_commands = !from_encoders;
+    node_options.lockstep = lockstep;
     nico::nodes::ReachNode node(controller, bus, node_options);
     if (!stereo_rig_path.empty()) node.set_stereo_rig(nico::vision::load_stereo_yaml(stereo_rig_path));
-    if (!quiet)
+    if (!quiet) {
+      std::ostringstream pace;
+      pace << (lockstep ? ", lock-step on NICO_TICK" : " at ");
+      if (!lockstep) pace << rate << " Hz";
       std::cout << "nico-reach: " << joints.size() << " joints, model of " << controller.num_joints() << " inputs, on '"
-                << bus.url() << "' at " << rate << " Hz" << (pointing ? ", pointing" : "")
+                << bus.url() << "'" << pace.str() << (pointing ? ", pointing" : "")
                 << (stereo_rig_path.empty() ? "" : ", stereo vision") << std::endl;
+    }
     nico::runtime::FixedRateExecutor executor(1.0 / rate);
     const auto start = nico::runtime::FixedRateExecutor::Clock::now();
     const auto elapsed = [&] {
@@ -283,7 +292,8 @@ int main(int argc, char** argv) {
     };
     const int stats_every = std::max(1, static_cast<int>(std::lround(rate)));
     bool was_holding = true;
-    while (!g_stop && (duration <= 0 || elapsed() < duration)) {
+    while (lockstep && !g_stop && (duration <= 0 || elapsed() < duration)) bus.handle(100);  // ticks on NICO_TICK
+    while (!lockstep && !g_stop && (duration <= 0 || elapsed() < duration)) {
       // Wait on LCM until shortly before the tick, so that no message handled late can delay it; sleep the rest
       // precisely, then take in what arrived meanwhile as part of the tick's work.
       for (double left = executor.seconds_until_next(); left > kGuardSeconds && !g_stop;

@@ -103,6 +103,8 @@ class ReachController {
   ReachState state() const { return state_; }
   /// The target as set (the eye frame of its time).
   const std::optional<Eigen::Vector3d>& target() const { return target_; }
+  /// The fine phase's target as set (none: the target itself).
+  const std::optional<Eigen::Vector3d>& fine_target() const { return fine_target_; }
   /// R: the current eye frame -> the model's frame, from the gyro samples so far.
   Eigen::Matrix3d head_rotation() const { return head_.rotation(); }
   const HeadCompensator& head() const { return head_; }

@@ -10,6 +10,7 @@
 #include <nico_lcm/point3_t.hpp>
 #include <nico_lcm/reach_status_t.hpp>
 #include <nico_lcm/stereo_image_t.hpp>
+#include <nico_lcm/tick_t.hpp>
 #include <opencv2/core.hpp>
 #include <stdexcept>
 #include <utility>
@@ -79,7 +80,9 @@ ReachNode::ReachNode(control::ReachController& controller, runtime::LcmBus& bus,
       target_fresh_(options_.freshness),
       hand_fresh_(options_.freshness),
       stereo_fresh_(options_.freshness),
-      imu_fresh_(options_.freshness) {
+      imu_fresh_(options_.freshness),
+      fine_fresh_(options_.freshness),
+      tick_fresh_(options_.freshness) {
   if (static_cast<Eigen::Index>(options_.joints.size()) != controller_.num_joints())
     throw std::invalid_argument("reach node: " + std::to_string(options_.joints.size()) + " joints named, but the " +
                                 "controller drives " + std::to_string(controller_.num_joints()));
@@ -90,7 +93,11 @@ ReachNode::ReachNode(control::ReachController& controller, runtime::LcmBus& bus,
       bus_.subscribe(runtime::kTargetChannel, [this](const std::string&, const Bytes& b) { on_target(b); }),
       bus_.subscribe(runtime::kHandChannel, [this](const std::string&, const Bytes& b) { on_hand(b); }),
       bus_.subscribe(runtime::kStereoChannel, [this](const std::string&, const Bytes& b) { on_stereo(b); }),
-      bus_.subscribe(runtime::kImuChannel, [this](const std::string&, const Bytes& b) { on_imu(b); })};
+      bus_.subscribe(runtime::kImuChannel, [this](const std::string&, const Bytes& b) { on_imu(b); }),
+      bus_.subscribe(runtime::kTargetFineChannel, [this](const std::string&, const Bytes& b) { on_target_fine(b); })};
+  if (options_.lockstep)
+    subscriptions_.push_back(
+        bus_.subscribe(runtime::kTickChannel, [this](const std::string&, const Bytes& b) { on_tick(b); }));
 }
 
 ReachNode::~ReachNode() {
@@ -108,7 +115,32 @@ void ReachNode::reject(const std::string& why) {
 }
 
 bool ReachNode::fresh(runtime::FreshnessCheck& check, int64_t utime) {
-  return runtime::admit(check, utime, options_.clock(), counters_, last_error_);
+  if (!options_.lockstep) return runtime::admit(check, utime, options_.clock(), counters_, last_error_);
+  heard_utime_ = std::max(heard_utime_, utime);
+  return runtime::admit(check, utime, heard_utime_, counters_, last_error_);
+}
+
+void ReachNode::on_tick(const std::vector<uint8_t>& bytes) {
+  try {
+    const auto msg = runtime::decode_message<nico_lcm::tick_t>(bytes.data(), bytes.size());
+    if (!fresh(tick_fresh_, msg.utime)) return;
+    ++counters_.ticks;
+    tick(msg.utime);
+  } catch (const std::exception& e) {
+    reject(e.what());
+  }
+}
+
+void ReachNode::on_target_fine(const std::vector<uint8_t>& bytes) {
+  try {
+    const auto msg = runtime::decode_message<nico_lcm::point3_t>(bytes.data(), bytes.size());
+    if (!fresh(fine_fresh_, msg.utime)) return;
+    const Eigen::Vector3d target = Eigen::Map<const Eigen::Vector3d>(msg.position) * 1000.0;
+    fine_target_.reset();
+    if (msg.valid && target.allFinite()) fine_target_.emplace(msg.utime, target);
+  } catch (const std::exception& e) {
+    reject(e.what());
+  }
 }
 
 void ReachNode::on_joint_state(const std::vector<uint8_t>& bytes) {
@@ -151,9 +183,12 @@ void ReachNode::on_target(const std::vector<uint8_t>& bytes) {
     const Eigen::Vector3d target = Eigen::Map<const Eigen::Vector3d>(msg.position) * 1000.0;
     const auto& current = controller_.target();
     if (current && target.allFinite() && (target - *current).norm() < options_.retarget_mm) return;
-    theta_tilde_.reset();  // a new reach starts from the encoders
+    theta_tilde_.reset();                 // a new reach starts from the encoders
+    std::optional<Eigen::Vector3d> fine;  // the same sighting at the fine resolution, when it came with it
+    if (fine_target_ && fine_target_->first == msg.utime) fine = fine_target_->second;
+    fine_target_.reset();
     try {
-      controller_.set_target(target);
+      controller_.set_target(target, fine);
     } catch (const std::invalid_argument& e) {
       ++counters_.rejected_targets;
       last_error_ = e.what();

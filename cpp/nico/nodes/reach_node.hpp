@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "nico/control/reach_controller.hpp"
@@ -41,11 +42,15 @@ struct ReachNodeOptions {
   /// the small steps near the target and the reach stalls short of it. False: every step from the encoders.
   bool integrate_commands = true;
   runtime::UtimeSource clock = runtime::now_utime;  ///< what incoming messages' freshness is judged against
+  /// Lock-step: tick once per NICO_TICK at its utime (a simulation's clock, or a log played back), and judge
+  /// freshness against the newest time heard of (ticks and messages), not `clock`.
+  bool lockstep = false;
 };
 
 /// What the node has received and done, by outcome.
 struct ReachNodeCounters : runtime::RejectionCounts {
   int64_t joint_states = 0, targets = 0, hands = 0, stereo_pairs = 0;  ///< accepted messages
+  int64_t ticks = 0;                                                   ///< NICO_TICKs stepped on (lock-step)
   int64_t imus = 0;                                                    ///< gyro samples the controller took
   int64_t ignored_imus = 0;      ///< fresh gyro samples not taken: non-finite, or no neck posture yet
   int64_t hands_seen = 0;        ///< stereo pairs in which the hand ball was triangulated
@@ -85,6 +90,8 @@ class ReachNode {
   void on_hand(const std::vector<uint8_t>& bytes);
   void on_stereo(const std::vector<uint8_t>& bytes);
   void on_imu(const std::vector<uint8_t>& bytes);
+  void on_target_fine(const std::vector<uint8_t>& bytes);
+  void on_tick(const std::vector<uint8_t>& bytes);
   void perceive_hand();
   void publish_command(int64_t utime);
   void publish_status(int64_t utime);
@@ -93,11 +100,13 @@ class ReachNode {
   control::ReachController& controller_;
   runtime::LcmBus& bus_;
   ReachNodeOptions options_;
-  runtime::FreshnessCheck state_fresh_, target_fresh_, hand_fresh_, stereo_fresh_, imu_fresh_;
-  std::optional<Eigen::VectorXd> theta_deg_;    // newest accepted joint state
-  std::optional<Eigen::VectorXd> neck_deg_;     // its neck joints, when it had them all
-  std::optional<Eigen::VectorXd> theta_tilde_;  // θ~: the latest command of the reach under way
-  std::optional<Eigen::Vector3d> hand_mm_;      // newest perceived hand, used once
+  runtime::FreshnessCheck state_fresh_, target_fresh_, hand_fresh_, stereo_fresh_, imu_fresh_, fine_fresh_, tick_fresh_;
+  int64_t heard_utime_ = 0;                                         // lock-step: the newest time heard of
+  std::optional<std::pair<int64_t, Eigen::Vector3d>> fine_target_;  // (utime, mm): NICO_TARGET_FINE's newest
+  std::optional<Eigen::VectorXd> theta_deg_;                        // newest accepted joint state
+  std::optional<Eigen::VectorXd> neck_deg_;                         // its neck joints, when it had them all
+  std::optional<Eigen::VectorXd> theta_tilde_;                      // θ~: the latest command of the reach under way
+  std::optional<Eigen::Vector3d> hand_mm_;                          // newest perceived hand, used once
   int64_t hand_utime_ = 0;
   std::optional<vision::StereoRig> rig_;
   std::unique_ptr<vision::StereoPipeline> pipeline_;  // for the frames' resolution

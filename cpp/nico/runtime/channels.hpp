@@ -15,7 +15,9 @@ inline const std::string kSceneCommandChannel = "NICO_SCENE_COMMAND";          /
 inline const std::string kStereoChannel = "NICO_STEREO";                       ///< stereo_image_t
 inline const std::string kLoopStatsChannel = "NICO_LOOP_STATS";                ///< loop_stats_t
 inline const std::string kTargetChannel = "NICO_TARGET";                       ///< point3_t, eye frame
-inline const std::string kHandChannel = "NICO_HAND";                           ///< point3_t, perceived hand, eye frame
-inline const std::string kReachStatusChannel = "NICO_REACH_STATUS";            ///< reach_status_t
+inline const std::string kTargetFineChannel = "NICO_TARGET_FINE";    ///< point3_t: the target at the fine resolution
+inline const std::string kTickChannel = "NICO_TICK";                 ///< tick_t, the lock-step clock
+inline const std::string kHandChannel = "NICO_HAND";                 ///< point3_t, perceived hand, eye frame
+inline const std::string kReachStatusChannel = "NICO_REACH_STATUS";  ///< reach_status_t
 
 }  // namespace nico::runtime

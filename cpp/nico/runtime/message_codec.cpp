@@ -15,6 +15,7 @@
 #include <nico_lcm/reach_status_t.hpp>
 #include <nico_lcm/scene_command_t.hpp>
 #include <nico_lcm/stereo_image_t.hpp>
+#include <nico_lcm/tick_t.hpp>
 
 namespace nico::runtime {
 
@@ -38,7 +39,7 @@ const std::vector<TypeEntry>& registry() {
       entry<nico_lcm::joint_command_t>(), entry<nico_lcm::joint_state_t>(),    entry<nico_lcm::loop_stats_t>(),
       entry<nico_lcm::point3_t>(),        entry<nico_lcm::pointing_event_t>(), entry<nico_lcm::reach_status_t>(),
       entry<nico_lcm::scene_command_t>(), entry<nico_lcm::stereo_image_t>(),   entry<nico_lcm::joint_calibration_t>(),
-      entry<nico_lcm::motor_command_t>(), entry<nico_lcm::motor_info_t>(),
+      entry<nico_lcm::motor_command_t>(), entry<nico_lcm::motor_info_t>(),     entry<nico_lcm::tick_t>(),
   };
   return types;
 }

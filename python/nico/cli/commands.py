@@ -3,6 +3,18 @@
 
 from __future__ import annotations
 
-from nico.cli import attend, attention, babble, bench, calibrate, develop, experiment, launch, reach, soak
+from nico.cli import (
+    attend,
+    attention,
+    babble,
+    bench,
+    calibrate,
+    develop,
+    experiment,
+    launch,
+    reach,
+    replay,
+    soak,
+)
 
-RECORDING = (calibrate, babble, reach, attention, attend, develop, experiment, soak, bench, launch)
+RECORDING = (calibrate, babble, reach, attention, attend, develop, experiment, soak, bench, launch, replay)

@@ -13,6 +13,7 @@
 #include <nico_lcm/point3_t.hpp>
 #include <nico_lcm/reach_status_t.hpp>
 #include <nico_lcm/stereo_image_t.hpp>
+#include <nico_lcm/tick_t.hpp>
 #include <opencv2/core.hpp>
 #include <optional>
 
@@ -116,6 +117,22 @@ struct Rig {
     node.tick(runtime::now_utime());
     drain();
   }
+  /// NICO_TICK at `utime`: a lock-step node steps on it.
+  void lockstep_tick(int64_t utime) {
+    nico_lcm::tick_t t;
+    t.utime = utime;
+    publish(bus, runtime::kTickChannel, t);
+    drain();
+  }
+  void fine_target(const Eigen::Vector3d& mm, int64_t utime) {
+    nico_lcm::point3_t p;
+    p.utime = utime;
+    p.frame = "left_eye";
+    p.valid = true;
+    for (int i = 0; i < 3; ++i) p.position[i] = mm(i) / 1000.0, p.sigma[i] = 0.0;
+    publish(bus, runtime::kTargetFineChannel, p);
+    drain();
+  }
   Eigen::VectorXd last_command_deg() const {
     Eigen::VectorXd q(4);
     for (int j = 0; j < 4; ++j) q(j) = commands.back().position[j] / kRad;
@@ -147,6 +164,46 @@ TEST(ReachNode, CommandsTheControllersStepsUntilConverged) {
   r.tick();  // converged: status, but no more commands
   EXPECT_EQ(static_cast<int>(r.commands.size()), batch.steps);
   EXPECT_EQ(r.statuses.back().state, kArrived);
+}
+
+TEST(ReachNode, LockStepItTicksOnNicoTickByItsClockAlone) {
+  ReachNodeOptions options = Rig::node_options();
+  options.lockstep = true;
+  Rig r(options);
+  const Eigen::Vector3d goal = r.arm.forward(Eigen::Vector4d(40, 30, 10, 60));
+  const control::ReachResult batch = control::itga(r.arm.f(), r.arm.J(), Arm::mid(), goal, Rig::options().itga);
+  // simulated time from 0: far in the past for the wall clock, yet fresh by the ticks' own clock
+  int64_t t = 0;
+  r.state(Arm::mid(), t);
+  r.target(goal, t);
+  for (int i = 0; i < 100 && r.controller.state() == control::ReachState::kReaching; ++i) {
+    r.lockstep_tick(t);
+    t += 100'000;
+    r.state(r.last_command_deg(), t);
+  }
+  EXPECT_EQ(r.node.counters().stale_messages(), 0);
+  ASSERT_EQ(static_cast<int>(r.commands.size()), batch.steps);
+  EXPECT_LT((r.last_command_deg() - batch.theta).norm(), 1e-9);
+  EXPECT_EQ(r.node.counters().ticks, static_cast<int64_t>(r.statuses.size()));
+  r.lockstep_tick(t - 500'000);  // a tick from the past is out of order: no step
+  EXPECT_EQ(r.node.counters().ticks, static_cast<int64_t>(r.statuses.size()));
+}
+
+TEST(ReachNode, TheFineSightingThatCameWithTheTargetIsTheFinePhasesTarget) {
+  for (const bool with_fine : {false, true}) {
+    Rig r;
+    const Eigen::Vector3d goal = r.arm.forward(Eigen::Vector4d(40, 30, 10, 60));
+    const int64_t t = runtime::now_utime();
+    r.state(Arm::mid(), t);
+    if (with_fine) r.fine_target(goal + Eigen::Vector3d(3, 0, 0), t);
+    r.fine_target(goal - Eigen::Vector3d(9, 0, 0), t - 1);  // another sighting's: not this target's
+    r.target(goal, t);
+    ASSERT_TRUE(r.controller.target());
+    EXPECT_LT((*r.controller.target() - goal).norm(), 1e-9);
+    // the fine target, or the coarse one where none came with it
+    const Eigen::Vector3d fine = r.controller.fine_target().value_or(goal);
+    EXPECT_LT((fine - (with_fine ? goal + Eigen::Vector3d(3, 0, 0) : goal)).norm(), 1e-9) << with_fine;
+  }
 }
 
 TEST(ReachNode, StepsFromItsOwnCommandsNotFromTheSaggingEncoders) {
