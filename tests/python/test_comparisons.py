@@ -110,7 +110,7 @@ def test_every_row_has_a_kind_and_the_non_evidence_says_why():
 
 def test_a_compared_row_cites_a_claim_and_takes_its_thesis_value_from_it():
     for row in TABLE:
-        if row["kind"] == "compared":
+        if row["kind"] in comparisons.JUDGED:
             assert row.get("claim_id") in CLAIMS, row["id"]
         if "claim_id" in row:
             assert row["claim_id"] in CLAIMS, row["id"]
@@ -165,7 +165,7 @@ def test_every_rule_is_a_known_test_with_a_reference_and_its_names_bound():
             own = {"limit", "ref"} & set(rule)
             assert not needs_reference or own or "thesis" in claim, claim["id"]
     for row in TABLE:
-        if row["kind"] == "compared":
+        if row["kind"] in comparisons.JUDGED:
             names = set().union(*map(_names, comparisons.rules(CLAIMS[row["claim_id"]])))
             assert names <= set(row.get("bind", {})), row["id"]
 
@@ -193,20 +193,24 @@ def _metrics(paths: list[str], value: float) -> dict:
 VALUES = (0.01, 0.5, 0.9, 1.0, 2.0, 3.0, 100.0)  #: none zero: a ratio row divides by one
 
 
-def test_only_compared_rows_ever_meet_or_miss():
+def test_only_compared_and_secondary_rows_ever_meet_or_miss():
     for row in TABLE:
         for value in VALUES:
             evaluated = evaluate(row, _metrics(_paths(row), value))
             assert evaluated.kind == row["kind"], row["id"]
             if row["kind"] == "compared":
                 assert isinstance(evaluated.ok, bool), row["id"]
+                assert evaluated.verdict == ("meets" if evaluated.ok else "misses"), row["id"]
+            elif row["kind"] == "secondary":
+                assert evaluated.verdict == f"secondary, {'meets' if evaluated.ok else 'misses'}", row["id"]
             else:
                 assert evaluated.ok is None and evaluated.verdict == row["kind"], row["id"]
 
 
 def test_rows_citing_one_claim_are_judged_by_the_claims_rule():
+    """A secondary row too: the fast path's row and the robot's are judged by one rule, their claim's."""
     for row in TABLE:
-        if row["kind"] != "compared":
+        if row["kind"] not in comparisons.JUDGED:
             continue
         claim = CLAIMS[row["claim_id"]]
         reference = thesis(claim["thesis"]) if "thesis" in claim else None
@@ -301,10 +305,14 @@ def test_a_compared_row_is_judged_and_shown_by_its_claim():
 
 
 def test_a_row_holds_its_kind_consistently():
-    with pytest.raises(ValueError, match="only compared rows"):
+    with pytest.raises(ValueError, match="only compared and secondary rows"):
         comparisons.Row("F", "q", 1.0, 2.0, "input", True, why="tuned")
-    with pytest.raises(ValueError, match="only compared rows"):
+    with pytest.raises(ValueError, match="only compared and secondary rows"):
         comparisons.Row("F", "q", 1.0, 2.0, "compared", None)
+    with pytest.raises(ValueError, match="only compared and secondary rows"):
+        comparisons.Row("F", "q", 1.0, 2.0, "secondary", None, why="a stand-in")
+    with pytest.raises(ValueError, match="needs its why"):
+        comparisons.Row("F", "q", 1.0, 2.0, "secondary", True)
     with pytest.raises(ValueError, match="needs its why"):
         comparisons.Row("F", "q", 1.0, 2.0, "by construction", None)
     with pytest.raises(ValueError, match="unknown row kind"):
@@ -318,6 +326,8 @@ def test_the_summary_counts_only_compared_rows(tmp_path):
     made = [
         comparisons.Row("F", "met", 1.0, 1.0, "compared", True),
         comparisons.Row("F", "missed", 1.0, 2.0, "compared", False),
+        comparisons.Row("F", "fast met", 1.0, 1.0, "secondary", True, why="the stand-in", reading="equal"),
+        comparisons.Row("F", "fast missed", 1.0, 2.0, "secondary", False, why="the stand-in"),
         comparisons.Row("F", "tuned", 2.0, 2.0, "input", None, why="tuned"),
         comparisons.Row("F", "trivial", 1.0, "grows", "by construction", None, why="geometry"),
         comparisons.Row("F", "ours", 1.0, None, "beyond", None),
@@ -329,8 +339,11 @@ def test_the_summary_counts_only_compared_rows(tmp_path):
     summary["out"] = str(tmp_path)
     paths = reproduction.write(results, summary, tmp_path, tmp_path / "REPRODUCTION.md")
     markdown = paths["markdown"].read_text()
-    assert "**1 meet, 1 miss** of the thesis's claims; 1 inputs, 1 by construction, 1 beyond" in markdown
+    assert "**1 meet, 1 miss** of the thesis's claims; 2 secondary" in markdown
+    assert "1 inputs, 1 by construction, 1 beyond" in markdown
     assert "| input: tuned |" in markdown and "| by construction: geometry |" in markdown
+    assert "| secondary, meets: equal; the stand-in |" in markdown
+    assert "| secondary, misses: the stand-in |" in markdown
     assert "| misses |" in markdown and "| meets |" in markdown
     written = strict_json.loads(paths["json"].read_text())
     assert (written["summary"]["met"], written["summary"]["compared"]) == (1, 2)
@@ -365,3 +378,14 @@ def test_the_develop_report_shows_each_rows_kind(tmp_path):
     assert "| knee margin [mm] | 3 | - | no claim |" in markdown
     assert "| samples kept | 400 | 400 (§4.3) | input: " in markdown
     assert "<td class='kind'>misses: " in paths["html"].read_text()
+
+
+def test_the_joint_attention_claims_are_counted_once_each_from_the_robot():
+    """§6.3.2's rates and Fig. 6.7's delay: among the experiments, the one counted row of each claim is the
+    robot's (attend); the fast path's rows of the same claims are secondary, judged by the same rule."""
+    claims = ("sec6_3_2.same_subject", "sec6_3_2.cross_subject", "sec6_3_2.mixed", "fig6_7.delay_mean")
+    for claim in (*claims, "fig6_7.delay_sd"):
+        rows = [r for r in TABLE if r.get("claim_id") == claim and not r["group"].startswith("develop.")]
+        counted = [r["group"] for r in rows if r["kind"] == "compared"]
+        assert counted == ["attend"], claim
+        assert {r["group"] for r in rows if r["kind"] == "secondary"} == {"attention"}, claim

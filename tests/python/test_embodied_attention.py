@@ -165,3 +165,43 @@ def test_the_protocols_pick_the_caregivers():
     assert _subjects("same", "eve") == (["eve"], ["eve"])
     assert _subjects("cross", names[-1]) == ([names[-1]], [names[0]])
     assert _subjects("mixed", "dan") == (names, names)
+
+
+@pytest.fixture(scope="module")
+def recordings(model):
+    """Two head-pointing caregivers' sessions with the robot, as nico experiment attend records them."""
+    from nico.skills.attention import robot_protocols
+
+    with pytest.MonkeyPatch.context() as patch:
+        for name in ("dan", "eve"):
+            patch.setitem(SUBJECTS, name, head_pointer(name))
+        return [robot_protocols.record(str(model), ["dan", "eve"], i, 15, 10, seed=3) for i in range(2)]
+
+
+def test_the_robots_protocols_are_scored_from_its_recordings_on_disjoint_sets(recordings):
+    """Same subject: the first 80 % of a caregiver's learning episodes against her first 20 % of evaluation
+    episodes; across: all of them against the next caregiver's; mixed: every caregiver's last 20 % against
+    the next 20 %. Every sample is a rendered frame's estimate; the head-pointers' gaze is learnt."""
+    from nico.skills.attention import protocols as ja
+    from nico.skills.attention import robot_protocols
+
+    m, measured = robot_protocols.score(recordings)
+    assert m["sizes"] == {"same_subject": [12, 2], "cross_subject": [15, 10], "mixed": [6, 4]}
+    a = ja.AttentionConfig()
+    for i, r in enumerate(recordings):
+        assert r["subject"] == ["dan", "eve"][i] and len(r["episodes"]) == 15 and len(r["looked_at"]) == 10
+        # every learning frame was rendered and estimated: the episodes' frames are among the estimates
+        assert len(r["face_errors"]) + r["face_missed"] > sum(len(e.times_s) for e in r["episodes"])
+        assert set(r["indicates"]) == set(OBJECTS_MM)
+        same = ja.fit_learner(r["episodes"][:12], a).answer(r["inputs"][:2])
+        assert m["per_subject"][r["subject"]]["same_subject"] == np.mean(np.array(same) == r["looked_at"][:2])
+        other = recordings[1 - i]
+        cross = ja.fit_learner(r["episodes"], a).answer(other["inputs"])
+        rate = np.mean(np.array(cross) == other["looked_at"])
+        assert m["per_subject"][r["subject"]]["cross_subject"] == rate
+    mixed = measured["mixed"]
+    assert mixed["looked_at"] == recordings[0]["looked_at"][2:4] + recordings[1]["looked_at"][2:4]
+    assert m["mixed"]["mean"] == np.mean(np.array(mixed["answers"]) == mixed["looked_at"])
+    assert m["head_pose_found_fraction"] == 1.0 and m["head_pose_error_deg"] < 1.0
+    assert m["cross_subject"]["mean"] >= 0.8  # two caregivers whose heads make the whole gaze shift
+    assert m["same_subject"]["runs"] == 2 and np.isfinite(m["same_subject"]["ci95"])

@@ -9,7 +9,7 @@ import pytest
 from cli_output import json_line
 from nico.experiments import reproduction
 from nico.experiments import thesis as experiments
-from nico.experiments.comparisons import KINDS, TABLE, Row
+from nico.experiments.comparisons import JUDGED, KINDS, TABLE, Row
 from nico.experiments.sweeps import SerialExecutor
 from nico.experiments.thesis import Context, run_experiments
 
@@ -128,7 +128,7 @@ def test_every_experiment_runs_quick(tmp_path):
         assert set(required) <= {r["quantity"] for r in e["rows"]}, name
         assert f"## `{name}`" in markdown
         for r in e["rows"]:
-            assert r["kind"] in KINDS and (r["ok"] is None) == (r["kind"] != "compared"), r["quantity"]
+            assert r["kind"] in KINDS and (r["ok"] is None) == (r["kind"] not in JUDGED), r["quantity"]
         for figure in e["figures"]:
             assert (tmp_path / figure).is_file()
     counted = [r for e in result["experiments"].values() for r in e["rows"] if r["kind"] == "compared"]

@@ -19,9 +19,11 @@ TABLE: list[dict] = _DATA["row"]
 CLAIMS: dict[str, dict] = {claim["id"]: claim for claim in _DATA["claim"]}
 
 #: A row's stored kinds; a compared row is shown as meets or misses.
-KINDS = ("compared", "input", "by construction", "beyond", "no claim")
-#: The kinds whose row must say why it is not evidence.
-NEEDS_WHY = ("input", "by construction")
+KINDS = ("compared", "secondary", "input", "by construction", "beyond", "no claim")
+#: The kinds judged by their claim's rule: compared rows are counted, secondary ones shown beside them.
+JUDGED = ("compared", "secondary")
+#: The kinds whose row must say why it is not evidence (or, secondary, why it is not the headline).
+NEEDS_WHY = ("secondary", "input", "by construction")
 
 
 @dataclasses.dataclass
@@ -34,16 +36,18 @@ class Row:
     ours: float | str
     thesis: float | str | None  #: the thesis's number or claim (None: the thesis gives none)
     kind: str  #: one of KINDS
-    ok: bool | None  #: ours meets the claim (compared rows only; None for the others)
+    ok: bool | None  #: ours meets the claim (compared and secondary rows only; None for the others)
     note: str = ""  #: the deviation's explanation, or how ours was measured
     why: str = ""  #: why an input or by-construction row is not evidence
-    reading: str = ""  #: how the claim's rule reads the thesis's words (compared rows)
+    reading: str = ""  #: how the claim's rule reads the thesis's words (compared and secondary rows)
 
     def __post_init__(self):
         if self.kind not in KINDS:
             raise ValueError(f"unknown row kind {self.kind!r}")
-        if (self.ok is None) != (self.kind != "compared"):
-            raise ValueError(f"a {self.kind} row with ok={self.ok}: only compared rows meet or miss")
+        if (self.ok is None) != (self.kind not in JUDGED):
+            raise ValueError(
+                f"a {self.kind} row with ok={self.ok}: only compared and secondary rows meet or miss"
+            )
         if self.kind in NEEDS_WHY and not self.why:
             raise ValueError(f"a {self.kind} row needs its why")
 
@@ -60,15 +64,20 @@ class Row:
 
     @property
     def verdict(self) -> str:
-        """meets or misses for a compared row, else its kind."""
-        if self.kind == "compared":
-            return "meets" if self.ok else "misses"
+        """meets or misses for a compared row, "secondary, meets" or "secondary, misses" for a secondary
+        one, else its kind."""
+        if self.kind in JUDGED:
+            met = "meets" if self.ok else "misses"
+            return met if self.kind == "compared" else f"secondary, {met}"
         return self.kind
 
     @property
     def shown_kind(self) -> str:
-        """The verdict with the reason beside it: the rule's reading, or why the row is not evidence."""
-        reason = self.reading if self.kind == "compared" else self.why
+        """The verdict with the reason beside it: the rule's reading, or why the row is not evidence (a
+        secondary row: both)."""
+        shown = {"compared": [self.reading], "secondary": [self.reading, self.why]}
+        reasons = shown.get(self.kind, [self.why])
+        reason = "; ".join(r for r in reasons if r)
         return f"{self.verdict}: {reason}" if reason else self.verdict
 
 
@@ -157,8 +166,8 @@ def evaluate(row: dict, metrics: dict, note: str = "") -> Row:
     bound = {name: lookup(metrics, path) for name, path in row.get("bind", {}).items()}
     shown = _FORMAT.format(source["shows"], **bound, ref=reference) if "shows" in source else reference
     kind = row["kind"]
-    ok = all(meets(r, ours, bound, reference) for r in rules(claim)) if kind == "compared" else None
-    reading = claim["reading"] if kind == "compared" else ""
+    ok = all(meets(r, ours, bound, reference) for r in rules(claim)) if kind in JUDGED else None
+    reading = claim["reading"] if kind in JUDGED else ""
     return Row(row["figure"], row["quantity"], ours, shown, kind, ok, note, row.get("why", ""), reading)
 
 
@@ -192,9 +201,12 @@ def as_dict(row: Row) -> dict:
 
 
 def counts(rows: list[dict]) -> dict[str, int]:
-    """How many of ``rows`` (evaluated rows as dicts) meet, miss, and are of each other kind."""
-    verdicts = [r["verdict"] for r in rows]
-    return {v: verdicts.count(v) for v in ("meets", "misses", *KINDS[1:])}
+    """How many of ``rows`` (evaluated rows as dicts) meet, miss (compared rows), and are of each other
+    kind."""
+    verdicts, kinds = [r["verdict"] for r in rows], [r["kind"] for r in rows]
+    return {"meets": verdicts.count("meets"), "misses": verdicts.count("misses")} | {
+        k: kinds.count(k) for k in KINDS[1:]
+    }
 
 
 def _has(metrics: dict, path: str) -> bool:

@@ -24,6 +24,7 @@ def _cell(text: str) -> str:
 def _summary(counts: dict[str, int]) -> str:
     return (
         f"**{counts['meets']} meet, {counts['misses']} miss** of the thesis's claims; "
+        f"{counts['secondary']} secondary (a claim judged again on a stand-in beside its headline row), "
         f"{counts['input']} inputs, {counts['by construction']} by construction, {counts['beyond']} beyond "
         f"and {counts['no claim']} without a claim are shown but not counted."
     )

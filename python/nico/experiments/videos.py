@@ -132,7 +132,7 @@ def foveal_panel(robot: embodied.EmbodiedRobot) -> np.ndarray:
     """The foveal camera's image now, with the caregiver's head direction drawn from her head's centre: as the
     robot last estimated it (yellow) and the truth (thin white)."""
     camera = robot.camera
-    image = camera.renderer.render(FACE_CAMERA, WIDTH, HEIGHT)
+    image = camera.render(WIDTH, HEIGHT)
     world_from_eye = camera.eye_from_world[:3, :3].T  # a rotation scaled by m -> mm: directions only
     start = camera.head_position
     for direction, colour, thickness in (

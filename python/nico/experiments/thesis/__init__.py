@@ -58,8 +58,8 @@ EXPERIMENTS = {
     "reaching": "§4.3, §5.1 (Fig. 5.4), §5.2 (Fig. 5.9) on rendered babbling: reaching, neck, pointing",
     "neck": "§5.1 Figs. 5.3, 5.5, 5.6: eye and hand ranges, the neck's range and the step size bend the path",
     "moved_head": "§5.1, Eq. 5.4 on the robot: reaching after the head turned, with and without the gyro",
-    "attention": "§6.3.2, Figs. 6.7 and 6.9, Table 6.1: joint attention with five simulated caregivers",
-    "attend": "§6.3 on the simulated robot, Figs. 6.6 and 6.8: the mixed protocol, every frame rendered",
+    "attention": "§6.3.2, Figs. 6.7 and 6.9: joint attention with five simulated caregivers, the fast path",
+    "attend": "§6.3 on the simulated robot, Figs. 6.6–6.9, Table 6.1: the three protocols, every frame seen",
     "peers": "beyond the thesis: other forward models, goal babbling, joint-attention learners (Table 6.1)",
 }
 

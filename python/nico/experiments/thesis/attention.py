@@ -59,8 +59,6 @@ def run(ctx: Context) -> Outcome:
             "spread of our estimate, so weak evidence of the model"
         ),
         "attention.collection_minutes": "simulated time of the learning episodes",
-        "attention.table6_1": "mixed to same-subject rate; Nagai's model: 45–48e4 samples, Triesch et al.: "
-        "10e4 steps",
         "attention.eye_cue": f"beyond the thesis; {runs}",
     }
     for key in ("same_subject", "cross_subject", "mixed"):

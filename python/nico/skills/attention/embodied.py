@@ -83,6 +83,9 @@ class EmbodiedConfig:
     aimed_pointing: bool = False
     #: the robot's stereo calibration it locates the objects with; default: the model's cameras
     camera_yaml: str | None = None
+    #: render the foveal frames in the caregiver's view (head_pose.caregiver_view_scene: the scene drawing
+    #: only her, the floor at the horizon behind her left out); else the whole scene
+    caregiver_view: bool = True
 
 
 @dataclasses.dataclass
@@ -119,7 +122,10 @@ class EmbodiedRobot:
         self.frames = BodyFrames(SCENE)
         self.familiar = familiar_place(net)
         w = self.config.face_width
-        self.camera = HeadPoseCamera(w, vision.height_of(w), SCENE, self.robot.sim)
+        view = self.config.caregiver_view
+        self.camera = HeadPoseCamera(w, vision.height_of(w), SCENE, self.robot.sim, view)
+        # the peripheral pair sees the whole scene
+        self.eyes = sim.CameraRenderer(self.robot.sim.world) if view else self.camera.renderer
         t = self.config.table_width
         colours = vision.object_colours_from_model([scene_path(SCENE)])
         self.table = vision.StereoPipeline(vision.robot_rig(t, self.config.camera_yaml), colours)
@@ -151,7 +157,7 @@ class EmbodiedRobot:
         """The objects the peripheral pair sees now, in the Fig. 6.5 frame [mm] (through the neck's model at
         the encoders' angles)."""
         t = self.config.table_width
-        left, right = (self.camera.renderer.render(c, t, vision.height_of(t)) for c in PERIPHERAL_CAMERAS)
+        left, right = (self.eyes.render(c, t, vision.height_of(t)) for c in PERIPHERAL_CAMERAS)
         to_home = self.frames.home_from_eye_at(self.robot.joint_names, self.robot.joint_positions())
         seen = {}
         for name in OBJECT_NAMES:

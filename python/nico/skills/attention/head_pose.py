@@ -12,13 +12,26 @@ reference pose [0, 0, -1] (looking straight at the robot), as in ``nico.skills.a
 Measured (``python -m nico.skills.attention.head_pose``, 300 poses of the caregivers' range, seed 7): mean
 error 0.17 deg at 640x480 (p95 0.32, max 0.48), 0.40 deg at 320x240, every pose found; about 1 ms per
 estimate beside 60-80 ms per 640x480 render.
+
+Rendering dominates a watched frame, and the floor half of that: with ``view=True`` the camera renders a copy
+of the scene that draws only the caregiver (``caregiver_view_scene``), kept at the robot's joint angles and
+her head's pose before every frame. The robot's body, the table and the objects lie outside the foveal view
+and leave the image unchanged; the floor shows as a band at the horizon behind her, which the copy leaves
+sky. ``bench/bench_attention.py`` measures the time and the head-pose error both ways.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
+import functools
+import hashlib
 import json
+import os
+import tempfile
 import time
+import xml.etree.ElementTree as ET
+from pathlib import Path
 
 import mujoco
 import numpy as np
@@ -50,6 +63,41 @@ FEATURE_GEOMS = ("caregiver_right_eye", "caregiver_left_eye", "caregiver_nose_ti
 HUE_HALF_WIDTH = 2
 #: Saturation floor of the feature thresholds: skin and hair stay below ~150 when rendered.
 SATURATION_MIN = 180
+#: The bodies whose geoms the caregiver's view draws: her head, and her body with the chair behind her.
+VIEW_BODIES = (HEAD_BODY, "caregiver_body")
+#: A geom group the renderer does not draw (MuJoCo's default visual options show groups 0-2).
+HIDDEN_GROUP = "3"
+
+
+@functools.cache
+def caregiver_view_scene(scene: str = "joint_attention") -> Path:
+    """A copy of the scene's MJCF in which every geom of its own worldbody outside ``VIEW_BODIES`` is in
+    the hidden group (the robot, included from nico.xml, keeps its geoms: the foveal camera does not see
+    it), beside links to the model folder's other files (the robot description the simulator reads beside a
+    scene). In the temporary folder, named by the model folder and the copy's text: every process of a run
+    shares one."""
+    source = scene_path(scene)
+    root = ET.parse(source).getroot()
+    kept = {id(g) for body in root.iter("body") if body.get("name") in VIEW_BODIES for g in body.iter("geom")}
+    for world in root.findall("worldbody"):
+        for geom in world.iter("geom"):
+            if id(geom) not in kept:
+                geom.set("group", HIDDEN_GROUP)
+    text = ET.tostring(root, encoding="unicode")
+    digest = hashlib.sha256(f"{source.parent.resolve()}\n{text}".encode()).hexdigest()[:16]
+    folder = Path(tempfile.gettempdir()) / f"nico_caregiver_view_{digest}"
+    folder.mkdir(exist_ok=True)
+    for item in source.parent.iterdir():
+        link = folder / item.name
+        if item != source and not link.exists():
+            with contextlib.suppress(FileExistsError):  # another process made it meanwhile
+                link.symlink_to(item.resolve())
+    path = folder / source.name
+    if not path.is_file() or path.read_text() != text:
+        partial = folder / f".{source.name}.{os.getpid()}"
+        partial.write_text(text)
+        partial.replace(path)  # atomic: a process reading it meanwhile sees the whole file
+    return path
 
 
 def head_model(scene: str = "joint_attention") -> tuple[list[FacialFeature], np.ndarray]:
@@ -74,7 +122,8 @@ def head_model(scene: str = "joint_attention") -> tuple[list[FacialFeature], np.
 class HeadPoseCamera:
     """Nico watching the caregiver through the foveal camera: poses the head, renders, estimates, and tells
     the truth for evaluation. On its own simulator of the joint-attention scene at ``home`` by default, or
-    on the caller's (whose robot should then look at the caregiver)."""
+    on the caller's (whose robot should then look at the caregiver). With ``view``, it renders the
+    caregiver's view (``caregiver_view_scene``) on a simulator of its own that follows the caller's."""
 
     def __init__(
         self,
@@ -82,13 +131,15 @@ class HeadPoseCamera:
         height: int = 480,
         scene: str = "joint_attention",
         simulator: sim.Simulator | None = None,
+        view: bool = False,
     ):
         if simulator is None:
             simulator = sim.Simulator(str(scene_path(scene)))
             simulator.world.reset_to_keyframe(NICO.power_on_keyframe)
             simulator.world.forward_kinematics()
         self.simulator = simulator
-        self.renderer = sim.CameraRenderer(simulator.world)
+        self.view = sim.Simulator(str(caregiver_view_scene(scene))) if view else None
+        self.renderer = sim.CameraRenderer((self.view or simulator).world)
         self.size = (width, height)
         k, lens = self.renderer.intrinsics(CAMERA, width, height), self.renderer.distortion(CAMERA)
         self.camera = CameraModel(width, height, k.fx, k.fy, k.cx, k.cy, lens.k1, lens.k2)
@@ -123,8 +174,15 @@ class HeadPoseCamera:
         rotation = quaternion_matrix(self.simulator.truth.caregiver_head().quaternion)
         return self._world_from_eye().T @ rotation @ self.facing
 
-    def render(self) -> np.ndarray:
-        return self.renderer.render(CAMERA, *self.size)
+    def render(self, width: int | None = None, height: int | None = None) -> np.ndarray:
+        """The foveal image now (at the camera's size unless given); the caregiver's view first takes the
+        robot's joint angles and her head's pose from the simulator it follows."""
+        if self.view is not None:
+            head = self.simulator.truth.caregiver_head()
+            self.view.world.joint_positions = self.simulator.world.joint_positions
+            self.view.scene.set_pose(HEAD_BODY, head.position, head.quaternion)
+            self.view.world.forward_kinematics()
+        return self.renderer.render(CAMERA, width or self.size[0], height or self.size[1])
 
     def estimate(self, image: np.ndarray | None = None, camera_pose: np.ndarray | None = None) -> HeadPose:
         """The head pose in ``image``, by default a fresh render of the foveal camera (``estimator`` for
@@ -157,10 +215,13 @@ def angle_deg(a: np.ndarray, b: np.ndarray) -> float:
     return float(np.degrees(np.arctan2(np.linalg.norm(np.cross(a, b)), np.dot(a, b))))
 
 
-def measure_error(n_poses: int = 100, seed: int = 0, width: int = 640, height: int = 480) -> dict:
+def measure_error(
+    n_poses: int = 100, seed: int = 0, width: int = 640, height: int = 480, view: bool = False
+) -> dict:
     """Angular error [deg] of the image-based estimate against the simulator's truth over random caregiver
-    head poses, the share of poses whose features were found, and the time per frame [ms]."""
-    cam = HeadPoseCamera(width, height)
+    head poses (rendered in the caregiver's view with ``view``), the share of poses whose features were
+    found, and the time per frame [ms]."""
+    cam = HeadPoseCamera(width, height, view=view)
     rng = np.random.default_rng(seed)
     errors, render_s, estimate_s = [], [], []
     for direction in random_head_directions(n_poses, rng):
@@ -183,6 +244,7 @@ def measure_error(n_poses: int = 100, seed: int = 0, width: int = 640, height: i
         "poses": n_poses,
         "seed": seed,
         "resolution": [width, height],
+        "caregiver_view": view,
         "render_ms": 1000.0 * float(np.mean(render_s)),
         "estimate_ms": 1000.0 * float(np.mean(estimate_s)),
     }
@@ -196,8 +258,9 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--width", type=int, default=640)
     parser.add_argument("--height", type=int, default=480)
+    parser.add_argument("--view", action="store_true", help="render the caregiver's view only")
     args = parser.parse_args(argv)
-    print(json.dumps(measure_error(args.poses, args.seed, args.width, args.height)))
+    print(json.dumps(measure_error(args.poses, args.seed, args.width, args.height, args.view)))
 
 
 if __name__ == "__main__":
