@@ -10,7 +10,7 @@ robot points with is a small one from analytic babbling (the pointing's quality 
 Times are wall clock; the load average is recorded because other work shares the cores.
 Prints a table, then one JSON object as its last line.
 
-    .venv/bin/python bench/bench_attention.py [--learning 6] [--tests 6]
+    .venv/bin/python bench/bench_attention.py [--learning 6] [--tests 6] [--babbling 300]
 """
 
 from __future__ import annotations
@@ -90,10 +90,11 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--learning", type=int, default=6, help="learning episodes per configuration")
     parser.add_argument("--tests", type=int, default=6, help="evaluation episodes per configuration")
+    parser.add_argument("--babbling", type=int, default=300, help="analytic babbling samples of the model")
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
 
-    data = Babbler(BabbleConfig(samples=300, perception="analytic", seed=4)).run()
+    data = Babbler(BabbleConfig(samples=args.babbling, perception="analytic", seed=4)).run()
     net = reaching.train_forward_model(data.theta_deg, data.x_mm).net
     load_before = os.getloadavg()[0]
     modes = {
@@ -115,7 +116,9 @@ def main() -> None:
         "modes": modes,
         "learning_episode_s": round(view["learning"]["episode_s"], 3),
         "evaluation_episode_s": round(view["evaluation"]["episode_s"], 3),
-        "learning_speedup_vs_whole_scene": round(base["learning"]["episode_s"] / view["learning"]["episode_s"], 2),
+        "learning_speedup_vs_whole_scene": round(
+            base["learning"]["episode_s"] / view["learning"]["episode_s"], 2
+        ),
         "evaluation_speedup_vs_whole_scene": round(
             base["evaluation"]["episode_s"] / view["evaluation"]["episode_s"], 2
         ),

@@ -61,3 +61,23 @@ def test_the_ols_benchmark_runs_the_installed_cpp_binary_and_reports_the_entry_c
     assert set(full["ns_per_element_step"]) == {"400", "800", "1600"}
     costs = full["ns_per_element_step"].values()
     assert summary["ols_element_step_max_over_min"] == pytest.approx(max(costs) / min(costs), rel=0.02)
+
+
+#: What bench_attention splits an episode's time into.
+PARTS = ("foveal_render", "head_pose_estimate", "peripheral_locate", "physics", "other")
+
+
+def test_the_attention_benchmark_says_what_an_episode_spends_its_time_on(tmp_path):
+    out = nico_bench("--quick", "--only", "attention", "--json", tmp_path=tmp_path)
+    assert out.returncode == 0, out.stderr
+    summary = json_line(out.stdout)
+    assert summary["failed"] == {}
+    full = json.loads(Path(summary["results"]).read_text())["benchmarks"]["attention"]
+    for mode in ("whole_scene", "caregiver_view"):
+        for kind in ("learning", "evaluation"):
+            share = full["modes"][mode][kind]["share"]
+            assert set(share) == set(PARTS) and sum(share.values()) == pytest.approx(1, abs=0.01)
+    # the caregiver's view leaves the estimator's frames as they were: the same estimates
+    errors = full["head_pose_error_deg"]
+    assert errors["caregiver_view"] == pytest.approx(errors["whole_scene"], abs=0.02)
+    assert summary["attention_foveal_render_speedup"] == full["foveal_render_speedup"]

@@ -16,7 +16,8 @@ from nico.experiments.run_folder import RunFolder
 class BenchRun:
     quick: bool = option(False, "Fewer repeats and shorter runs: a smoke run, noisier figures.")
     only: list[str] | None = option(
-        None, "Run only this benchmark (repeatable): rbfn, reach, vision, render, sim, ols, develop."
+        None,
+        "Run only this benchmark (repeatable): rbfn, reach, vision, render, sim, attention, ols, develop.",
     )
 
 
@@ -24,10 +25,11 @@ class BenchRun:
 def bench(run: BenchRun, out: str | None, as_json: bool) -> None:
     """Run the benchmarks of bench/, each in its own process: RBFN fit against numpy and a GP
     (scikit-learn), nico-reach's compute per tick and loop jitter over LCM, stereo vision per frame
-    against OpenCV, rendering per frame, simulator speed, the C++ OLS selection's cost per candidate entry
-    at N = 400, 800, 1600 (flat while no cache level is outgrown), and the wall time of `nico develop
-    --quick`. Ratios are against baselines measured in the same run. Writes every benchmark's full JSON to
-    results.json; exits 1 if a benchmark failed."""
+    against OpenCV, rendering per frame, simulator speed, what an embodied joint-attention episode
+    spends its time on (the caregiver's view against the whole scene), the C++ OLS selection's cost per
+    candidate entry at N = 400, 800, 1600 (flat while no cache level is outgrown), and the wall time of
+    `nico develop --quick`. Ratios are against baselines measured in the same run. Writes every
+    benchmark's full JSON to results.json; exits 1 if a benchmark failed."""
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
     from rich.table import Table

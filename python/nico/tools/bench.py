@@ -95,6 +95,17 @@ def _sim_headline(r: dict) -> dict:
     }
 
 
+def _attention_headline(r: dict) -> dict:
+    view = r["modes"]["caregiver_view"]["learning"]["share"]
+    return {
+        "attention_learning_episode_s": r["learning_episode_s"],
+        "attention_evaluation_episode_s": r["evaluation_episode_s"],
+        "attention_learning_speedup_vs_whole_scene": r["learning_speedup_vs_whole_scene"],
+        "attention_foveal_render_speedup": r["foveal_render_speedup"],
+        "attention_learning_render_share": round(view["foveal_render"] + view["peripheral_locate"], 3),
+    }
+
+
 def _ols_command(quick: bool) -> list[str]:
     """The C++ OLS column benchmark, installed beside `nico`, one thread."""
     binary = Path(sys.executable).parent / "bench_ols_columns"
@@ -131,6 +142,11 @@ BENCHMARKS: dict[str, Benchmark] = {
     "render": Benchmark(lambda q: ["--frames", "8" if q else "40"], _render_headline, "bench_render.py"),
     "sim": Benchmark(
         lambda q: ["--seconds", "1", "--trials", "1"] if q else [], _sim_headline, "bench_sim.py"
+    ),
+    "attention": Benchmark(
+        lambda q: ["--learning", "2", "--tests", "2", "--babbling", "150"] if q else [],
+        _attention_headline,
+        "bench_attention.py",
     ),
     "ols": Benchmark(_ols_command, _ols_headline),
     "develop": Benchmark(_develop_command, _develop_headline),

@@ -1,8 +1,9 @@
 """§6.3 on the simulated robot itself, the headline of §6.3.2 and Figs. 6.6–6.9: the same-subject, across-
 subject and mixed protocols (``nico.skills.attention.robot_protocols``) with the motors, the objects
 located in the peripheral images and every frame of the caregiver's head rendered and estimated. Each
-caregiver's session with the robot is one task of ``ctx.executor``; the protocols are scored from the five
-recordings. The forward model is the reaching experiment's, from the robot's own babbling."""
+caregiver's session with the robot is two tasks of ``ctx.executor`` (her learning and her evaluation
+episodes); the protocols are scored from the five recordings. The forward model is the reaching
+experiment's, from the robot's own babbling."""
 
 from __future__ import annotations
 
@@ -27,10 +28,19 @@ def run(ctx: Context) -> Outcome:
     learning, tests = (10, 5) if ctx.quick else (100, 100)
     names = list(SUBJECTS)
     ctx.status(f"attend: {len(names)} caregivers x ({learning} learning + {tests} evaluation) on the robot")
+    # the longer learning tasks first, so the evaluation tasks fill the workers' ends
     calls = [
-        (robot_protocols.record, (str(model), names, i, learning, tests, ctx.seed)) for i in range(len(names))
+        (task, (str(model), names, i, count, ctx.seed))
+        for task, count in (
+            (robot_protocols.record_learning, learning),
+            (robot_protocols.record_evaluation, tests),
+        )
+        for i in range(len(names))
     ]
-    records = sweeps.run_tasks(ctx.executor, calls, ctx.progress)
+    done = sweeps.run_tasks(ctx.executor, calls, ctx.progress)
+    records = [
+        robot_protocols.merge(a, b) for a, b in zip(done[: len(names)], done[len(names) :], strict=True)
+    ]
     m, measured = robot_protocols.score(records)
     mixed = measured["mixed"]
     episodes = [e for r in records for e in r["episodes"]]

@@ -166,6 +166,17 @@ class EmbodiedRobot:
                 seen[name] = transform(to_home, found.position_mm)
         return seen
 
+    def look_at_table(self) -> dict[str, np.ndarray]:
+        """Looks down at the table, locates the objects (kept as ``seen``) and looks back at the caregiver;
+        returns where it saw them."""
+        a = self.attention
+        self.look(self._look_posture, a.look_down_s)
+        seen = self.seen = self.locate_objects()
+        self.look(self._home_posture, a.look_back_s)
+        if not seen:
+            raise RuntimeError("the robot sees none of the objects on the table")
+        return seen
+
     def _deg(self, joints: tuple[str, ...]) -> np.ndarray:
         q = self.robot.joint_positions()
         return np.degrees([q[self.robot.driver.joint_index(n)] for n in joints])
@@ -245,11 +256,7 @@ class EmbodiedRobot:
         a, number, begin = self.attention, self.episodes, self.time_s
         self.episodes += 1
         self.look(self._home_posture, a.engage_s)
-        self.look(self._look_posture, a.look_down_s)
-        seen = self.seen = self.locate_objects()
-        self.look(self._home_posture, a.look_back_s)
-        if not seen:
-            raise RuntimeError("the robot sees none of the objects on the table")
+        seen = self.look_at_table()
         target = str(rng.choice(sorted(seen)))
         name = f"obj_{target}"
         self.events.publish(pointing_events.START, number, name, seen[target], self.time_s)

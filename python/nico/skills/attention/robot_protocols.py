@@ -1,12 +1,14 @@
 """§6.3.2's three protocols on the simulated robot (``nico.skills.attention.embodied``), scored from one
 recording per caregiver, as the thesis scored them from the data it collected on each subject.
 
-``record`` is one caregiver's session with a robot of her own (an independent task for a process pool):
-``learning`` learning episodes (the robot points, she follows; her head pose 2 s after completion is the
-sample) and then ``tests`` evaluation episodes (she looks at an object on her own; the robot's input is her
-head pose once it holds still), every foveal frame rendered and its head pose estimated from the image; at
-the end the robot points once at each of the six objects, which says what its answering point at each
-indicates. ``score`` then trains and tests the learners:
+One caregiver's session with the robot is two independent tasks for a process pool, each on a robot of
+its own (the same robot: the same model, calibrated the same way): ``record_learning``, ``learning``
+learning episodes (the robot points, she follows; her head pose 2 s after completion is the sample), and
+``record_evaluation``, ``tests`` evaluation episodes (the robot looks at the table and locates the objects
+once; she looks at an object on her own; its input is her head pose once it holds still), after which the
+robot points once at each of the six objects, which says what its answering point at each indicates.
+Every foveal frame is rendered and its head pose estimated from the image. ``merge`` joins a caregiver's
+two records; ``score`` trains and tests the learners:
 
 - same subject: caregiver i's first 80 % of learning episodes (80 of 100) train, her first 20 % of
   evaluation episodes (20 of 100) test;
@@ -46,44 +48,78 @@ from nico.skills.attention.protocols import (
 TRAIN_SHARE, TEST_SHARE = 0.8, 0.2
 
 
-def record(
-    model: str,
-    subjects: list[str],
-    i: int,
-    learning: int,
-    tests: int,
-    seed: int,
-    attention: AttentionConfig | None = None,
-    config: EmbodiedConfig | None = None,
-) -> dict:
-    """Caregiver ``subjects[i]``'s session with a robot of her own pointing with the forward model saved at
-    ``model``: her learning episodes, her evaluation episodes (the objects she looked at and the robot's
-    inputs), what the robot's point at each object indicates, and what the robot measured."""
-    start = time.perf_counter()
-    robot = EmbodiedRobot(Rbfn.load(model), attention, config, seed * 100 + i)
-    rng = np.random.default_rng([seed, i])
-    name = subjects[i]
-    teacher, tester = (Caregiver(SUBJECTS[name], seed * 100 + k + i) for k in (50, 20_000))
-    episodes, points = [], []
-    for _ in range(learning):
-        episode, point = robot.learning_episode(teacher, rng)
-        episodes.append(episode)
-        points.append(point)
-    trials = [robot.test_episode(tester, rng) for _ in range(tests)]
-    indicates = {o: robot.answer_by_pointing(o).indicated for o in OBJECT_NAMES}
+def _robot(model: str, i: int, seed: int, attention, config, part: int) -> EmbodiedRobot:
+    return EmbodiedRobot(Rbfn.load(model), attention, config, seed * 100 + 10 * part + i)
+
+
+def _measured(robot: EmbodiedRobot, start: float) -> dict:
     return {
-        "subject": name,
-        "episodes": episodes,
-        "points": points,
-        "looked_at": [t[0] for t in trials],
-        "inputs": np.array([t[1] for t in trials]).reshape(len(trials), -1),
-        "indicates": indicates,
         "face_errors": robot.face_errors,
         "face_missed": robot.face_missed,
         "object_errors_mm": [float(np.linalg.norm(robot.seen[n] - OBJECTS_MM[n])) for n in robot.seen],
         "sim_s": robot.time_s,
         "wall_s": time.perf_counter() - start,
     }
+
+
+def record_learning(
+    model: str,
+    subjects: list[str],
+    i: int,
+    count: int,
+    seed: int,
+    attention: AttentionConfig | None = None,
+    config: EmbodiedConfig | None = None,
+) -> dict:
+    """``count`` learning episodes of caregiver ``subjects[i]`` with a robot pointing with the forward model
+    saved at ``model``: the episodes, the points, and what the robot measured."""
+    start = time.perf_counter()
+    robot = _robot(model, i, seed, attention, config, 0)
+    teacher, rng = Caregiver(SUBJECTS[subjects[i]], seed * 100 + 50 + i), np.random.default_rng([seed, i])
+    episodes, points = [], []
+    for _ in range(count):
+        episode, point = robot.learning_episode(teacher, rng)
+        episodes.append(episode)
+        points.append(point)
+    return {"subject": subjects[i], "episodes": episodes, "points": points, **_measured(robot, start)}
+
+
+def record_evaluation(
+    model: str,
+    subjects: list[str],
+    i: int,
+    count: int,
+    seed: int,
+    attention: AttentionConfig | None = None,
+    config: EmbodiedConfig | None = None,
+) -> dict:
+    """``count`` evaluation episodes of caregiver ``subjects[i]`` (the objects she looked at, the robot's
+    inputs), what the robot's point at each object indicates, and what the robot measured."""
+    start = time.perf_counter()
+    robot = _robot(model, i, seed, attention, config, 1)
+    tester, rng = (
+        Caregiver(SUBJECTS[subjects[i]], seed * 100 + 20_000 + i),
+        np.random.default_rng([seed, i, 1]),
+    )
+    robot.look_at_table()
+    trials = [robot.test_episode(tester, rng) for _ in range(count)]
+    indicates = {o: robot.answer_by_pointing(o).indicated for o in OBJECT_NAMES}
+    return {
+        "subject": subjects[i],
+        "looked_at": [t[0] for t in trials],
+        "inputs": np.array([t[1] for t in trials]).reshape(count, -1),
+        "indicates": indicates,
+        **_measured(robot, start),
+    }
+
+
+def merge(learning: dict, evaluation: dict) -> dict:
+    """One caregiver's record: her learning and her evaluation record, what both robots measured joined."""
+    if learning["subject"] != evaluation["subject"]:
+        raise ValueError(f"records of {learning['subject']} and {evaluation['subject']}")
+    joined = {k: learning[k] + evaluation[k] for k in ("face_errors", "face_missed", "object_errors_mm")}
+    joined |= {k: [learning[k], evaluation[k]] for k in ("sim_s", "wall_s")}
+    return learning | evaluation | joined
 
 
 def _rates(train: list[Episode], test: list[tuple[dict, slice]], attention: AttentionConfig) -> dict:
@@ -178,6 +214,6 @@ def score(records: list[dict], attention: AttentionConfig | None = None) -> tupl
         "object_error_mm_mean": float(np.mean([x for r in records for x in r["object_errors_mm"]])),
         "objects_seen_min": min(len(r["object_errors_mm"]) for r in records),
         "collection_sim_minutes": float(np.mean([e.sim_s for e in episodes]) * 100 / 60),
-        "sim_s": float(sum(r["sim_s"] for r in records)),
-        "task_wall_s": [r["wall_s"] for r in records],
+        "sim_s": float(sum(sum(r["sim_s"]) for r in records)),
+        "task_wall_s": {r["subject"]: r["wall_s"] for r in records},  #: learning, evaluation
     }, {"delays": delays, "mixed": mixed_run}
