@@ -52,12 +52,17 @@ def test_a_figure_that_is_not_positive_and_finite_fails_the_benchmark():
         bench_suite.headline("sim", result)
 
 
-def test_the_ols_benchmark_runs_the_installed_cpp_binary_and_reports_the_entry_cost_spread(tmp_path):
-    out = nico_bench("--quick", "--only", "ols", "--json", tmp_path=tmp_path)
+def quick_run(name: str, tmp_path) -> tuple[dict, dict]:
+    """`nico bench --quick --only name`: its headline figures and its full JSON, after it succeeded."""
+    out = nico_bench("--quick", "--only", name, "--json", tmp_path=tmp_path)
     assert out.returncode == 0, out.stderr
     summary = json_line(out.stdout)
     assert summary["failed"] == {}
-    full = json.loads(Path(summary["results"]).read_text())["benchmarks"]["ols"]
+    return summary, json.loads(Path(summary["results"]).read_text())["benchmarks"][name]
+
+
+def test_the_ols_benchmark_runs_the_installed_cpp_binary_and_reports_the_entry_cost_spread(tmp_path):
+    summary, full = quick_run("ols", tmp_path)
     assert set(full["ns_per_element_step"]) == {"400", "800", "1600"}
     costs = full["ns_per_element_step"].values()
     assert summary["ols_element_step_max_over_min"] == pytest.approx(max(costs) / min(costs), rel=0.02)
@@ -68,11 +73,7 @@ PARTS = ("foveal_render", "head_pose_estimate", "peripheral_locate", "physics", 
 
 
 def test_the_attention_benchmark_says_what_an_episode_spends_its_time_on(tmp_path):
-    out = nico_bench("--quick", "--only", "attention", "--json", tmp_path=tmp_path)
-    assert out.returncode == 0, out.stderr
-    summary = json_line(out.stdout)
-    assert summary["failed"] == {}
-    full = json.loads(Path(summary["results"]).read_text())["benchmarks"]["attention"]
+    summary, full = quick_run("attention", tmp_path)
     for mode in ("whole_scene", "caregiver_view"):
         for kind in ("learning", "evaluation"):
             share = full["modes"][mode][kind]["share"]

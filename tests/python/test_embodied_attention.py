@@ -175,14 +175,8 @@ def recordings(model):
     with pytest.MonkeyPatch.context() as patch:
         for name in ("dan", "eve"):
             patch.setitem(SUBJECTS, name, head_pointer(name))
-        names, path = ["dan", "eve"], str(model)
-        return [
-            robot_protocols.merge(
-                robot_protocols.record_learning(path, names, i, 15, seed=3),
-                robot_protocols.record_evaluation(path, names, i, 10, seed=3),
-            )
-            for i in range(2)
-        ]
+        sessions = robot_protocols.Sessions(str(model), ("dan", "eve"), seed=3)
+        return [robot_protocols.merge(sessions.learning(i, 15), sessions.evaluation(i, 10)) for i in range(2)]
 
 
 def test_the_robots_protocols_are_scored_from_its_recordings_on_disjoint_sets(recordings):

@@ -76,3 +76,17 @@ def test_bad_images_are_rejected(camera):
         camera.estimate(np.zeros((0, 640, 3), np.uint8))
     with pytest.raises(vision.VisionError, match="640x480"):
         camera.estimate(np.zeros((240, 320, 3), np.uint8))
+
+
+def test_the_caregivers_view_estimates_every_pose_as_the_whole_scene_does():
+    """The view leaves out only what the estimator does not look at: the same pose from each frame, a
+    different image only off her (the floor at the horizon, the sky)."""
+    whole, view = head_pose.HeadPoseCamera(320, 240), head_pose.HeadPoseCamera(320, 240, view=True)
+    for direction in head_pose.random_head_directions(12, np.random.default_rng(3)):
+        whole.set_head(direction)
+        view.set_head(direction)
+        a, b = whole.estimate(), view.estimate()
+        assert a.found and b.found
+        assert np.array_equal(np.asarray(a.direction), np.asarray(b.direction))
+    differ = np.any(whole.render() != view.render(), axis=2)
+    assert 0.0 < differ.mean() < 0.5  # the background, not her

@@ -28,13 +28,11 @@ def run(ctx: Context) -> Outcome:
     learning, tests = (10, 5) if ctx.quick else (100, 100)
     names = list(SUBJECTS)
     ctx.status(f"attend: {len(names)} caregivers x ({learning} learning + {tests} evaluation) on the robot")
+    sessions = robot_protocols.Sessions(str(model), tuple(names), ctx.seed)
     # the longer learning tasks first, so the evaluation tasks fill the workers' ends
     calls = [
-        (task, (str(model), names, i, count, ctx.seed))
-        for task, count in (
-            (robot_protocols.record_learning, learning),
-            (robot_protocols.record_evaluation, tests),
-        )
+        (part, (i, count))
+        for part, count in ((sessions.learning, learning), (sessions.evaluation, tests))
         for i in range(len(names))
     ]
     done = sweeps.run_tasks(ctx.executor, calls, ctx.progress)

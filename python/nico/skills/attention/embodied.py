@@ -84,7 +84,7 @@ class EmbodiedConfig:
     #: the robot's stereo calibration it locates the objects with; default: the model's cameras
     camera_yaml: str | None = None
     #: render the foveal frames in the caregiver's view (head_pose.caregiver_view_scene: the scene drawing
-    #: only her, the floor at the horizon behind her left out); else the whole scene
+    #: only her, the floor at the horizon behind her and the sky left out); else the whole scene
     caregiver_view: bool = True
 
 

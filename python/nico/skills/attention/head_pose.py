@@ -16,8 +16,8 @@ estimate beside 60-80 ms per 640x480 render.
 Rendering dominates a watched frame, and the floor half of that: with ``view=True`` the camera renders a copy
 of the scene that draws only the caregiver (``caregiver_view_scene``), kept at the robot's joint angles and
 her head's pose before every frame. The robot's body, the table and the objects lie outside the foveal view
-and leave the image unchanged; the floor shows as a band at the horizon behind her, which the copy leaves
-sky. ``bench/bench_attention.py`` measures the time and the head-pose error both ways.
+and leave the image unchanged; the floor (a band at the horizon behind her) and the sky are left out, and
+the background is black. ``bench/bench_attention.py`` measures the time and the head-pose error both ways.
 """
 
 from __future__ import annotations
@@ -73,7 +73,8 @@ HIDDEN_GROUP = "3"
 def caregiver_view_scene(scene: str = "joint_attention") -> Path:
     """A copy of the scene's MJCF in which every geom of its own worldbody outside ``VIEW_BODIES`` is in
     the hidden group (the robot, included from nico.xml, keeps its geoms: the foveal camera does not see
-    it), beside links to the model folder's other files (the robot description the simulator reads beside a
+    it) and the sky is left out (black behind her: her features are the estimator's, none of them sky),
+    beside links to the model folder's other files (the robot description the simulator reads beside a
     scene). In the temporary folder, named by the model folder and the copy's text: every process of a run
     shares one."""
     source = scene_path(scene)
@@ -83,6 +84,9 @@ def caregiver_view_scene(scene: str = "joint_attention") -> Path:
         for geom in world.iter("geom"):
             if id(geom) not in kept:
                 geom.set("group", HIDDEN_GROUP)
+    for asset in root.findall("asset"):
+        for sky in [t for t in asset.findall("texture") if t.get("type") == "skybox"]:
+            asset.remove(sky)
     text = ET.tostring(root, encoding="unicode")
     digest = hashlib.sha256(f"{source.parent.resolve()}\n{text}".encode()).hexdigest()[:16]
     folder = Path(tempfile.gettempdir()) / f"nico_caregiver_view_{digest}"

@@ -2,9 +2,9 @@
 recording per caregiver, as the thesis scored them from the data it collected on each subject.
 
 One caregiver's session with the robot is two independent tasks for a process pool, each on a robot of
-its own (the same robot: the same model, calibrated the same way): ``record_learning``, ``learning``
+its own (the same robot: the same model, calibrated the same way): ``Sessions.learning``, ``learning``
 learning episodes (the robot points, she follows; her head pose 2 s after completion is the sample), and
-``record_evaluation``, ``tests`` evaluation episodes (the robot looks at the table and locates the objects
+``Sessions.evaluation``, ``tests`` evaluation episodes (the robot looks at the table and locates the objects
 once; she looks at an object on her own; its input is her head pose once it holds still), after which the
 robot points once at each of the six objects, which says what its answering point at each indicates.
 Every foveal frame is rendered and its head pose estimated from the image. ``merge`` joins a caregiver's
@@ -27,6 +27,7 @@ whose answer the robot's point at that object indicated.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 
@@ -48,8 +49,56 @@ from nico.skills.attention.protocols import (
 TRAIN_SHARE, TEST_SHARE = 0.8, 0.2
 
 
-def _robot(model: str, i: int, seed: int, attention, config, part: int) -> EmbodiedRobot:
-    return EmbodiedRobot(Rbfn.load(model), attention, config, seed * 100 + 10 * part + i)
+@dataclasses.dataclass(frozen=True)
+class Sessions:
+    """The caregivers' sessions with a robot pointing with the forward model saved at ``model``; each part
+    of a session (``learning``, ``evaluation``) runs on a robot of its own, a task a process pool can take
+    (the instance pickles)."""
+
+    model: str
+    subjects: tuple[str, ...]
+    seed: int = 0
+    attention: AttentionConfig | None = None
+    config: EmbodiedConfig | None = None
+
+    def _robot(self, i: int, part: int) -> EmbodiedRobot:
+        net = Rbfn.load(self.model)
+        return EmbodiedRobot(net, self.attention, self.config, self.seed * 100 + 10 * part + i)
+
+    def learning(self, i: int, count: int) -> dict:
+        """``count`` learning episodes of caregiver ``subjects[i]``: the episodes, the points, and what the
+        robot measured."""
+        start, robot = time.perf_counter(), self._robot(i, 0)
+        teacher = Caregiver(SUBJECTS[self.subjects[i]], self.seed * 100 + 50 + i)
+        rng = np.random.default_rng([self.seed, i])
+        episodes, points = [], []
+        for _ in range(count):
+            episode, point = robot.learning_episode(teacher, rng)
+            episodes.append(episode)
+            points.append(point)
+        return {
+            "subject": self.subjects[i],
+            "episodes": episodes,
+            "points": points,
+            **_measured(robot, start),
+        }
+
+    def evaluation(self, i: int, count: int) -> dict:
+        """``count`` evaluation episodes of caregiver ``subjects[i]`` (the objects she looked at, the robot's
+        inputs), what the robot's point at each object indicates, and what the robot measured."""
+        start, robot = time.perf_counter(), self._robot(i, 1)
+        tester = Caregiver(SUBJECTS[self.subjects[i]], self.seed * 100 + 20_000 + i)
+        rng = np.random.default_rng([self.seed, i, 1])
+        robot.look_at_table()
+        trials = [robot.test_episode(tester, rng) for _ in range(count)]
+        indicates = {o: robot.answer_by_pointing(o).indicated for o in OBJECT_NAMES}
+        return {
+            "subject": self.subjects[i],
+            "looked_at": [t[0] for t in trials],
+            "inputs": np.array([t[1] for t in trials]).reshape(count, -1),
+            "indicates": indicates,
+            **_measured(robot, start),
+        }
 
 
 def _measured(robot: EmbodiedRobot, start: float) -> dict:
@@ -59,57 +108,6 @@ def _measured(robot: EmbodiedRobot, start: float) -> dict:
         "object_errors_mm": [float(np.linalg.norm(robot.seen[n] - OBJECTS_MM[n])) for n in robot.seen],
         "sim_s": robot.time_s,
         "wall_s": time.perf_counter() - start,
-    }
-
-
-def record_learning(
-    model: str,
-    subjects: list[str],
-    i: int,
-    count: int,
-    seed: int,
-    attention: AttentionConfig | None = None,
-    config: EmbodiedConfig | None = None,
-) -> dict:
-    """``count`` learning episodes of caregiver ``subjects[i]`` with a robot pointing with the forward model
-    saved at ``model``: the episodes, the points, and what the robot measured."""
-    start = time.perf_counter()
-    robot = _robot(model, i, seed, attention, config, 0)
-    teacher, rng = Caregiver(SUBJECTS[subjects[i]], seed * 100 + 50 + i), np.random.default_rng([seed, i])
-    episodes, points = [], []
-    for _ in range(count):
-        episode, point = robot.learning_episode(teacher, rng)
-        episodes.append(episode)
-        points.append(point)
-    return {"subject": subjects[i], "episodes": episodes, "points": points, **_measured(robot, start)}
-
-
-def record_evaluation(
-    model: str,
-    subjects: list[str],
-    i: int,
-    count: int,
-    seed: int,
-    attention: AttentionConfig | None = None,
-    config: EmbodiedConfig | None = None,
-) -> dict:
-    """``count`` evaluation episodes of caregiver ``subjects[i]`` (the objects she looked at, the robot's
-    inputs), what the robot's point at each object indicates, and what the robot measured."""
-    start = time.perf_counter()
-    robot = _robot(model, i, seed, attention, config, 1)
-    tester, rng = (
-        Caregiver(SUBJECTS[subjects[i]], seed * 100 + 20_000 + i),
-        np.random.default_rng([seed, i, 1]),
-    )
-    robot.look_at_table()
-    trials = [robot.test_episode(tester, rng) for _ in range(count)]
-    indicates = {o: robot.answer_by_pointing(o).indicated for o in OBJECT_NAMES}
-    return {
-        "subject": subjects[i],
-        "looked_at": [t[0] for t in trials],
-        "inputs": np.array([t[1] for t in trials]).reshape(count, -1),
-        "indicates": indicates,
-        **_measured(robot, start),
     }
 
 
