@@ -19,7 +19,9 @@ to the line at best), so the robot turns its trunk toward the object until it li
 hand, its neck turning back to keep the caregiver in view, and points in the frame the forward model was
 babbled in, turned with the trunk. Object positions and those frames come from the robot's model of its own
 body (``nico.body.frames``: the scene's kinematics at its encoders' angles), not the simulator's truth.
-The caregiver's eye direction has no image estimator yet: the eye cue stays the noisy-truth one.
+The caregiver's eye direction has no image estimator yet: the eye cue stays the noisy-truth one. The
+foveal frames render the caregiver's view (``head_pose.caregiver_view_scene``: what the estimator looks at,
+about twice as fast as the whole scene), the peripheral pair the whole scene.
 """
 
 from __future__ import annotations

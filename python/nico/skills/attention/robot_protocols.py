@@ -22,7 +22,8 @@ a sample it trained on; the protocols share the recordings, as the thesis's did 
 "another mixed data set from the same subjects"). The same- and across-subject rates are means over the
 caregivers with a 95 % interval over them (Student's t); the mixed rate is one run's, with the binomial 95 %
 interval of its test trials (normal approximation). A protocol's pointed rate is the share of its trials
-whose answer the robot's point at that object indicated.
+whose answer the robot's point at that object indicated. The test samples are §6.3.2's evaluation mode
+(she looks on her own), as in the fast path (``protocols.tests``).
 """
 
 from __future__ import annotations
