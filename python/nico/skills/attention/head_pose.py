@@ -71,14 +71,17 @@ HIDDEN_GROUP = "3"
 
 @functools.cache
 def caregiver_view_scene(scene: str = "joint_attention") -> Path:
-    """A copy of the scene's MJCF in which every geom of its own worldbody outside ``VIEW_BODIES`` is in
-    the hidden group (the robot, included from nico.xml, keeps its geoms: the foveal camera does not see
-    it) and the sky is left out (black behind her: her features are the estimator's, none of them sky),
-    beside links to the model folder's other files (the robot description the simulator reads beside a
-    scene). In the temporary folder, named by the model folder and the copy's text: every process of a run
-    shares one."""
+    """A copy of the scene's MJCF, its included files written in, in which every geom outside
+    ``VIEW_BODIES`` (the robot's too) is in the hidden group and the sky is left out (black behind her: her
+    features are the estimator's, none of them sky), beside links to the model folder's other files (the
+    robot description the simulator reads beside a scene). In the temporary folder, named by the model
+    folder and the copy's text: every process of a run shares one."""
     source = scene_path(scene)
     root = ET.parse(source).getroot()
+    for include in root.findall("include"):
+        at = list(root).index(include)
+        root.remove(include)
+        root[at:at] = list(ET.parse(source.parent / include.get("file")).getroot())
     kept = {id(g) for body in root.iter("body") if body.get("name") in VIEW_BODIES for g in body.iter("geom")}
     for world in root.findall("worldbody"):
         for geom in world.iter("geom"):
