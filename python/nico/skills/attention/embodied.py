@@ -21,7 +21,7 @@ babbled in, turned with the trunk. Object positions and those frames come from t
 body (``nico.body.frames``: the scene's kinematics at its encoders' angles), not the simulator's truth.
 The caregiver's eye direction has no image estimator yet: the eye cue stays the noisy-truth one. The
 foveal frames render the caregiver's view (``head_pose.caregiver_view_scene``: what the estimator looks at,
-about twice as fast as the whole scene), the peripheral pair the whole scene.
+faster than the whole scene: bench/bench_attention.py), the peripheral pair the whole scene.
 """
 
 from __future__ import annotations
