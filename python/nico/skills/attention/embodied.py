@@ -19,7 +19,9 @@ to the line at best), so the robot turns its trunk toward the object until it li
 hand, its neck turning back to keep the caregiver in view, and points in the frame the forward model was
 babbled in, turned with the trunk. Object positions and those frames come from the robot's model of its own
 body (``nico.body.frames``: the scene's kinematics at its encoders' angles), not the simulator's truth.
-The caregiver's eye direction has no image estimator yet: the eye cue stays the noisy-truth one.
+The caregiver's eye direction has no image estimator yet: the eye cue stays the noisy-truth one. The
+foveal frames render the caregiver's view (``head_pose.caregiver_view_scene``: what the estimator looks at,
+faster than the whole scene: bench/bench_attention.py), the peripheral pair the whole scene.
 """
 
 from __future__ import annotations
@@ -83,6 +85,9 @@ class EmbodiedConfig:
     aimed_pointing: bool = False
     #: the robot's stereo calibration it locates the objects with; default: the model's cameras
     camera_yaml: str | None = None
+    #: render the foveal frames in the caregiver's view (head_pose.caregiver_view_scene: the scene drawing
+    #: only her, the floor at the horizon behind her and the sky left out); else the whole scene
+    caregiver_view: bool = True
 
 
 @dataclasses.dataclass
@@ -119,7 +124,10 @@ class EmbodiedRobot:
         self.frames = BodyFrames(SCENE)
         self.familiar = familiar_place(net)
         w = self.config.face_width
-        self.camera = HeadPoseCamera(w, vision.height_of(w), SCENE, self.robot.sim)
+        view = self.config.caregiver_view
+        self.camera = HeadPoseCamera(w, vision.height_of(w), SCENE, self.robot.sim, view)
+        # the peripheral pair sees the whole scene
+        self.eyes = sim.CameraRenderer(self.robot.sim.world) if view else self.camera.renderer
         t = self.config.table_width
         colours = vision.object_colours_from_model([scene_path(SCENE)])
         self.table = vision.StereoPipeline(vision.robot_rig(t, self.config.camera_yaml), colours)
@@ -151,13 +159,24 @@ class EmbodiedRobot:
         """The objects the peripheral pair sees now, in the Fig. 6.5 frame [mm] (through the neck's model at
         the encoders' angles)."""
         t = self.config.table_width
-        left, right = (self.camera.renderer.render(c, t, vision.height_of(t)) for c in PERIPHERAL_CAMERAS)
+        left, right = (self.eyes.render(c, t, vision.height_of(t)) for c in PERIPHERAL_CAMERAS)
         to_home = self.frames.home_from_eye_at(self.robot.joint_names, self.robot.joint_positions())
         seen = {}
         for name in OBJECT_NAMES:
             found = self.table.locate(left, right, f"obj_{name}")
             if found.visible:
                 seen[name] = transform(to_home, found.position_mm)
+        return seen
+
+    def look_at_table(self) -> dict[str, np.ndarray]:
+        """Looks down at the table, locates the objects (kept as ``seen``) and looks back at the caregiver;
+        returns where it saw them."""
+        a = self.attention
+        self.look(self._look_posture, a.look_down_s)
+        seen = self.seen = self.locate_objects()
+        self.look(self._home_posture, a.look_back_s)
+        if not seen:
+            raise RuntimeError("the robot sees none of the objects on the table")
         return seen
 
     def _deg(self, joints: tuple[str, ...]) -> np.ndarray:
@@ -239,11 +258,7 @@ class EmbodiedRobot:
         a, number, begin = self.attention, self.episodes, self.time_s
         self.episodes += 1
         self.look(self._home_posture, a.engage_s)
-        self.look(self._look_posture, a.look_down_s)
-        seen = self.seen = self.locate_objects()
-        self.look(self._home_posture, a.look_back_s)
-        if not seen:
-            raise RuntimeError("the robot sees none of the objects on the table")
+        seen = self.look_at_table()
         target = str(rng.choice(sorted(seen)))
         name = f"obj_{target}"
         self.events.publish(pointing_events.START, number, name, seen[target], self.time_s)
