@@ -104,14 +104,18 @@ struct Rig {
     publish(bus, runtime::kImuChannel, m);
     drain();
   }
-  void target(const Eigen::Vector3d& mm, int64_t utime = runtime::now_utime()) {
+  /// A seen point [mm] on `channel` (NICO_TARGET, NICO_TARGET_FINE).
+  void point(const std::string& channel, const Eigen::Vector3d& mm, int64_t utime) {
     nico_lcm::point3_t p;
     p.utime = utime;
     p.frame = "left_eye";
     p.valid = true;
     for (int i = 0; i < 3; ++i) p.position[i] = mm(i) / 1000.0, p.sigma[i] = 0.0;
-    publish(bus, runtime::kTargetChannel, p);
+    publish(bus, channel, p);
     drain();
+  }
+  void target(const Eigen::Vector3d& mm, int64_t utime = runtime::now_utime()) {
+    point(runtime::kTargetChannel, mm, utime);
   }
   void tick() {
     node.tick(runtime::now_utime());
@@ -124,15 +128,7 @@ struct Rig {
     publish(bus, runtime::kTickChannel, t);
     drain();
   }
-  void fine_target(const Eigen::Vector3d& mm, int64_t utime) {
-    nico_lcm::point3_t p;
-    p.utime = utime;
-    p.frame = "left_eye";
-    p.valid = true;
-    for (int i = 0; i < 3; ++i) p.position[i] = mm(i) / 1000.0, p.sigma[i] = 0.0;
-    publish(bus, runtime::kTargetFineChannel, p);
-    drain();
-  }
+  void fine_target(const Eigen::Vector3d& mm, int64_t utime) { point(runtime::kTargetFineChannel, mm, utime); }
   Eigen::VectorXd last_command_deg() const {
     Eigen::VectorXd q(4);
     for (int j = 0; j < 4; ++j) q(j) = commands.back().position[j] / kRad;
