@@ -16,7 +16,6 @@ void bind_nodes(py::module_& m) {
   py::class_<runtime::EventLog, std::shared_ptr<runtime::EventLog>>(
       m, "EventLog", "A standard LCM event log being written (lcm-logplayer and lcm.EventLog read it).")
       .def(py::init<const std::string&>(), py::arg("path"))
-      .def("flush", &runtime::EventLog::flush)
       .def("close", &runtime::EventLog::close, "Flushes and closes the file; later events are dropped.")
       .def_property_readonly("closed", &runtime::EventLog::closed)
       .def_property_readonly("path", &runtime::EventLog::path)

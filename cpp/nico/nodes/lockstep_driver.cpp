@@ -42,8 +42,7 @@ int64_t LockstepDriver::process_utime() {
 }
 
 LockstepDriver::LockstepDriver(sim::Simulator& sim, LockstepOptions options)
-    : sim_(sim),
-      tick_us_(std::llround(sim.options().tick_seconds * 1e6)),
+    : tick_us_(std::llround(sim.options().tick_seconds * 1e6)),
       utime_(options.start_utime >= 0 ? options.start_utime : process_utime()),
       bus_(std::make_unique<runtime::LcmBus>(options.url)) {
   const runtime::UtimeSource clock = [this] { return utime_; };
@@ -51,7 +50,7 @@ LockstepDriver::LockstepDriver(sim::Simulator& sim, LockstepOptions options)
   SimNodeOptions node;
   node.clock = clock;
   node.watchdog_us = options.watchdog_us;
-  node_ = std::make_unique<SimNode>(sim_, *bus_, node);
+  node_ = std::make_unique<SimNode>(sim, *bus_, node);
   runtime::LcmMotorDriverOptions driver;
   driver.clock = clock;
   driver.connect_timeout = 1.0;  // the node answers at once; a timeout here is a bug, not a slow robot

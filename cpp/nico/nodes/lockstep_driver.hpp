@@ -71,7 +71,6 @@ class LockstepDriver : public drivers::MotorDriver {
   static int64_t process_utime();
 
  private:
-  sim::Simulator& sim_;
   int64_t tick_us_;
   int64_t utime_;
   std::unique_ptr<runtime::LcmBus> bus_;

@@ -1,6 +1,5 @@
 #include "nico/runtime/event_log.hpp"
 
-#include <cstdio>
 #include <lcm/lcm-cpp.hpp>
 #include <stdexcept>
 
@@ -22,10 +21,6 @@ void EventLog::write(int64_t timestamp, const std::string& channel, const std::v
   event.data = const_cast<uint8_t*>(bytes.data());  // LogFile only reads it
   if (file_->writeEvent(&event) != 0) throw std::runtime_error("cannot write to the LCM log '" + path_ + "'");
   ++events_;
-}
-
-void EventLog::flush() {
-  if (file_) std::fflush(file_->getFilePtr());
 }
 
 void EventLog::close() { file_.reset(); }

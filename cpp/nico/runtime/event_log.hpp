@@ -27,7 +27,6 @@ class EventLog {
 
   /// Appends one event; dropped once the log is closed. Throws std::runtime_error if the write fails.
   void write(int64_t timestamp, const std::string& channel, const std::vector<uint8_t>& bytes);
-  void flush();
   /// Flushes and closes the file; later events are dropped.
   void close();
   bool closed() const { return !file_; }

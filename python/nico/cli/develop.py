@@ -80,8 +80,10 @@ def develop(run: DevelopRun, out: str | None, as_json: bool) -> None:
         stages = plan_stages(run.from_stage, only, robot_description.load(run.robot))
     except (ValueError, robot_description.DescriptionError) as error:
         raise typer.BadParameter(str(error)) from None
-    if run.transport not in TRANSPORTS:
-        raise typer.BadParameter(f"--transport: one of {', '.join(TRANSPORTS)}")
+    try:
+        transport.check(run.transport)
+    except ValueError as error:
+        raise typer.BadParameter(str(error), param_hint="--transport") from None
     if run.lcm_log is not None and run.transport != "lcm-lockstep":
         raise typer.BadParameter("--lcm-log records the lcm-lockstep transport's traffic")
     if stages[0] != STAGES[0] and out is None:
