@@ -5,12 +5,14 @@ from __future__ import annotations
 
 import json
 
+import lcm
 import numpy as np
 import pytest
 from caregivers import head_pointer
 from cli_output import json_line
+from nico.robot import transport
 from nico.skills.attention import embodied as ea
-from nico.skills.attention.caregiver import OBJECTS_MM, SUBJECTS
+from nico.skills.attention.caregiver import OBJECTS_MM, REFERENCE_POSE, SUBJECTS, Caregiver
 
 
 @pytest.fixture(scope="module")
@@ -117,6 +119,81 @@ def test_the_rendered_head_pose_follows_the_caregivers_response(run):
         assert away.max() > 5.0 and away[-1] < 2.0
         peak = e.times_s[int(np.argmax(away))]
         assert -1.5 < peak < e.times_s[-1]
+
+
+def _robot_and_caregiver(model) -> tuple[ea.EmbodiedRobot, Caregiver, np.random.Generator]:
+    from nico.core.learning import Rbfn
+
+    robot = ea.EmbodiedRobot(Rbfn.load(str(model)), seed=5)
+    return robot, Caregiver(SUBJECTS["dan"], 5), np.random.default_rng(5)
+
+
+def test_the_learner_takes_the_head_poses_and_pointing_events_it_receives_on_the_robots_bus(
+    model, monkeypatch
+):
+    """Every rendered frame's estimate goes out on the robot's own bus as head_pose_t, stamped with the
+    robot's clock, and every pointing event as pointing_event_t; the learner's episodes are made of what it
+    received: the same as those made of the estimates and the robot's clock taken directly."""
+    from nico.robot import pointing_events
+
+    robot, caregiver, rng = _robot_and_caregiver(model)
+    assert robot.robot.transport == "lcm-lockstep" and robot.events.bus is robot.robot.bus
+    made: list[tuple[int, np.ndarray | None]] = []  # every frame's (stamp, estimate) as the node made it
+    completions: list[int] = []  # the robot's clock at each completion
+    frame, publish = robot.node.frame, robot.events.publish
+
+    def framed(utime, camera_pose):
+        pose = frame(utime, camera_pose)
+        made.append((utime, np.asarray(pose.direction) if pose.found else None))
+        return pose
+
+    def published(event, *args):
+        if event == pointing_events.COMPLETE:
+            completions.append(robot.robot.utime)
+        publish(event, *args)
+
+    monkeypatch.setattr(robot.node, "frame", framed)
+    monkeypatch.setattr(robot.events, "publish", published)
+    held = REFERENCE_POSE  # the learner's input while no face has been found yet
+
+    def sent(before: dict[str, int]) -> dict[str, int]:
+        after = robot.robot.motors.message_counts
+        return {c: after.get(c, 0) - before.get(c, 0) for c in ("NICO_HEAD_POSE", "NICO_POINTING")}
+
+    for _ in range(3):
+        made.clear()
+        counts = dict(robot.robot.motors.message_counts)
+        episode, _ = robot.learning_episode(caregiver, rng)
+        # one head pose per frame rendered; the point's start, completion and retraction
+        assert sent(counts) == {"NICO_HEAD_POSE": len(made), "NICO_POINTING": 3}
+        head = []
+        for _, estimate in made:
+            held = held if estimate is None else estimate
+            head.append(held)
+        stamps = np.array([utime for utime, _ in made])
+        np.testing.assert_array_equal(episode.times_s, (stamps - completions[-1]) / 1e6)
+        np.testing.assert_array_equal(episode.head, head)
+    made.clear()
+    counts = dict(robot.robot.motors.message_counts)
+    robot.test_episode(Caregiver(SUBJECTS["dan"], 6), np.random.default_rng(6))
+    assert sent(counts) == {"NICO_HEAD_POSE": len(made), "NICO_POINTING": 0} and made
+
+
+def test_with_the_direct_transport_the_learner_receives_on_a_bus_in_process_the_same_episodes(model):
+    """No robot's bus: the head poses and the pointing events cross an in-process memq:// bus, and the
+    episodes are those of the lock-step robot."""
+
+    def episodes() -> tuple[ea.EmbodiedRobot, list]:
+        robot, caregiver, rng = _robot_and_caregiver(model)
+        return robot, [robot.learning_episode(caregiver, rng)[0] for _ in range(2)]
+
+    with transport.using("direct"):
+        robot, direct = episodes()
+    assert robot.robot.bus is None and isinstance(robot.events.bus, lcm.LCM)
+    for a, b in zip(direct, episodes()[1], strict=True):
+        for field in ("times_s", "head", "eyes"):
+            np.testing.assert_array_equal(getattr(a, field), getattr(b, field))
+        assert (a.pointed_at, a.looked_at, a.true_delay_s) == (b.pointed_at, b.looked_at, b.true_delay_s)
 
 
 @pytest.mark.slow

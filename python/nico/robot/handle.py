@@ -94,6 +94,17 @@ class Robot:
             return "lcm-lockstep"
         return "lcm" if isinstance(self.motors, runtime.LcmMotorDriver) else "direct"
 
+    @property
+    def bus(self) -> runtime.LcmBus | None:
+        """The bus a lock-step robot's messages cross, for other in-process nodes to join; else None."""
+        return self.motors.bus if isinstance(self.motors, nodes.LockstepDriver) else None
+
+    @property
+    def utime(self) -> int:
+        """A simulated robot's clock now [us]: the stamps of its lock-step bus's messages, else the
+        simulator's."""
+        return self.motors.utime if isinstance(self.motors, nodes.LockstepDriver) else self.sim.utime
+
     def tick(self, ticks: int = 1) -> None:
         for _ in range(ticks):
             self.driver.tick()

@@ -47,8 +47,12 @@ class PointingEvents:
 
     def completion_s(self, episode: int) -> float:
         """When the received stream says episode ``episode``'s point completed [s]; LookupError if not yet."""
+        return self.completion_utime(episode) / 1e6
+
+    def completion_utime(self, episode: int) -> int:
+        """The same, as received [us]."""
         dispatch_pending(self.bus)
         for msg in reversed(self.received):
             if msg.episode == episode and msg.event == COMPLETE:
-                return msg.utime / 1e6
+                return msg.utime
         raise LookupError(f"no pointing completion received for episode {episode}")

@@ -9,10 +9,17 @@ forward model's plan, ``pointing.point_at``, executed by the motors with every j
 hold, retract; start, completion and retraction go out as pointing events. The caregiver follows the arm to
 the object its true line passes closest to, as a person watching it would, after her social delay.
 
+The robot and its learner speak over the robot's bus (``Robot.bus``; with the direct transport, an
+in-process ``memq://`` one): the head-pose node (``head_pose_node``) publishes every foveal frame's estimate
+on ``NICO_HEAD_POSE``, stamped with the frame's time on the robot's clock, and the pointing events go out on
+``NICO_POINTING`` on the same clock. The learner's episodes are made of what it receives
+(``received_frames``): the caregiver's head trajectory, timed from the completion received.
+
 The caregiver's response depends on where the arm ends, so it is drawn when the point completes and the
-frames of the arm's movement are rendered then, from where the camera has come to rest: the arm is outside
-the foveal camera's view and the neck turns back as the trunk turns, so the camera ends within half a degree
-of where it looked before (a test checks it), and the estimator takes the camera's pose into account.
+frames of the arm's movement are rendered then (stamped with their ticks' times), from where the camera has
+come to rest: the arm is outside the foveal camera's view and the neck turns back as the trunk turns, so the
+camera ends within half a degree of where it looked before (a test checks it), and the estimator takes the
+camera's pose into account.
 
 The right arm alone cannot point at the objects far to the robot's left (its shoulder limits leave 10-14 deg
 to the line at best), so the robot turns its trunk toward the object until it lies where babbling saw the
@@ -51,6 +58,7 @@ from nico.robot.pointing_events import PointingEvents
 from nico.skills.attention.caregiver import OBJECTS_MM, SUBJECTS, Caregiver
 from nico.skills.attention.head_pose import CAMERA as FACE_CAMERA
 from nico.skills.attention.head_pose import HeadPoseCamera, angle_deg
+from nico.skills.attention.head_pose_node import HeadPoseNode
 from nico.skills.attention.protocols import (
     OBJECT_NAMES,
     AttentionConfig,
@@ -60,6 +68,7 @@ from nico.skills.attention.protocols import (
     still_moment,
     training_inputs,
 )
+from nico.skills.attention.received_frames import ReceivedFrames
 from nico.skills.pointing.trunk_turn import familiar_place, turned_point
 
 SCENE = "joint_attention"
@@ -131,7 +140,10 @@ class EmbodiedRobot:
         t = self.config.table_width
         colours = vision.object_colours_from_model([scene_path(SCENE)])
         self.table = vision.StereoPipeline(vision.robot_rig(t, self.config.camera_yaml), colours)
-        self.events = PointingEvents()
+        # on the robot's bus; with the direct transport, on an in-process one of the events' own
+        self.events = PointingEvents(bus=self.robot.bus)
+        self.node = HeadPoseNode(self.camera, self.events.bus)
+        self.received = ReceivedFrames(self.events)  #: the learner's side of the bus
         self.episodes = 0
         self.seen: dict[str, np.ndarray] = {}  #: where it saw the objects last [mm, Fig. 6.5 frame]
         self.face_errors: list[float] = []  #: per rendered frame: estimated vs true head direction [deg]
@@ -150,6 +162,11 @@ class EmbodiedRobot:
     @property
     def time_s(self) -> float:
         return self.robot.sim.time
+
+    @property
+    def clock_s(self) -> float:
+        """The robot's clock now [s]: what its messages are stamped with (``Robot.utime``)."""
+        return self.robot.utime / 1e6
 
     def look(self, posture: dict[str, float], seconds: float) -> None:
         self.robot.command_positions(posture)
@@ -235,55 +252,56 @@ class EmbodiedRobot:
         rest = dict(zip(ARM_JOINTS, NICO.arm_rest, strict=True))
         self.look(rest | {TRUNK: 0.0, PAN: self._home_posture[PAN]}, self.attention.retract_s)
 
-    def watch(self, direction: np.ndarray) -> np.ndarray:
-        """The caregiver's head turned to ``direction``, rendered and estimated, the camera where the body
-        model puts it at the encoders' angles: the estimate (the last one while the features are not all
-        found; the reference pose before any)."""
+    def watch(self, direction: np.ndarray, utime: int) -> None:
+        """The caregiver's head turned to ``direction`` in the frame of ``utime`` [us, the robot's clock]:
+        rendered, estimated and published by the head-pose node, the camera where the body model puts it at
+        the encoders' angles; the estimate scored against the truth."""
         self.camera.set_head(direction)
         camera = self.frames.camera_pose_at(FACE_CAMERA, self.robot.joint_names, self.robot.joint_positions())
-        pose = self.camera.estimate(camera_pose=camera)
+        pose = self.node.frame(utime, camera)
         if pose.found:
             self._last_pose = np.asarray(pose.direction)
             self.face_errors.append(angle_deg(self._last_pose, self.camera.true_direction()))
         else:
             self.face_missed += 1
-        return self._last_pose if self._last_pose is not None else np.array([0.0, 0.0, -1.0])
 
     def _eyes(self, gaze: np.ndarray) -> np.ndarray:
         return noisy(gaze, self.attention.eye_noise_deg, self.rng)
 
     def learning_episode(self, caregiver: Caregiver, rng: np.random.Generator) -> tuple[Episode, PointRecord]:
         """Engage, look down and locate the objects, pick one, look back and point, hold until the caregiver
-        has looked back, retract. Frames from the start of the point, timed from the completion received."""
+        has looked back, retract. The learner's frames: the head poses received from the start of the point,
+        timed from the completion received."""
         a, number, begin = self.attention, self.episodes, self.time_s
         self.episodes += 1
         self.look(self._home_posture, a.engage_s)
         seen = self.look_at_table()
         target = str(rng.choice(sorted(seen)))
         name = f"obj_{target}"
-        self.events.publish(pointing_events.START, number, name, seen[target], self.time_s)
-        move_times: list[float] = []
-        record = self.point(target, seen[target], lambda: move_times.append(self.time_s))
+        self.events.publish(pointing_events.START, number, name, seen[target], self.clock_s)
+        moving: list[tuple[float, int]] = []  # the point's ticks: (simulated time [s], robot's clock [us])
+        record = self.point(target, seen[target], lambda: moving.append((self.time_s, self.robot.utime)))
         completion = self.time_s
-        self.events.publish(pointing_events.COMPLETE, number, name, seen[target], completion)
+        self.events.publish(pointing_events.COMPLETE, number, name, seen[target], self.clock_s)
         response = caregiver.respond(record.indicated, record.duration_s)
         hold = max(a.sample_delay_s, response.settle_s + response.dwell_s + response.turn_s) + 0.5
-        times = [t - completion for t in move_times]
-        head = [self.watch(d) for d in response.head(np.array(times))]
+        times = [t - completion for t, _ in moving]
+        for (_, utime), direction in zip(moving, response.head(np.array(times)), strict=True):
+            self.watch(direction, utime)
         for _ in range(round(hold * a.frame_rate)):
             self.robot.tick()
             times.append(self.time_s - completion)
-            head.append(self.watch(response.head(times[-1])[0]))
-        self.events.publish(pointing_events.RETRACT, number, name, seen[target], self.time_s)
+            self.watch(response.head(times[-1])[0], self.robot.utime)
+        self.events.publish(pointing_events.RETRACT, number, name, seen[target], self.clock_s)
         self.retract()
         self.camera.set_head(np.array([0.0, 0.0, -1.0]))
-        t = np.array(times) + completion - self.events.completion_s(number)
+        frame_times, head = self.received.since_completion(number)
         episode = Episode(
             caregiver.subject.name,
             target,
             response.looked_at,
-            t,
-            np.array(head),
+            frame_times,
+            head,
             self._eyes(response.gaze(np.array(times))),
             response.settle_s,
             self.time_s - begin,
@@ -298,23 +316,23 @@ class EmbodiedRobot:
         a, begin = self.attention, self.time_s
         response = caregiver.respond(str(rng.choice(OBJECT_NAMES)), a.point_s)
         times = np.arange(0.0, response.settle_s + response.dwell_s, 1.0 / a.frame_rate)
-        head = []
         for t in times:
             self.robot.tick()
-            head.append(self.watch(response.head(t)[0]))
+            self.watch(response.head(t)[0], self.robot.utime)
+        frame_times, head = self.received.since_first()
         episode = Episode(
             caregiver.subject.name,
             "",
             response.looked_at,
-            times,
-            np.array(head),
+            frame_times,
+            head,
             self._eyes(response.gaze(times)),
             response.settle_s,
             times[-1],
             response.dwell_s,
         )
         i = still_moment(episode, a)
-        return response.looked_at, episode.sample(times[i], a.cue, a.pose_frames), self.time_s - begin
+        return response.looked_at, episode.sample(frame_times[i], a.cue, a.pose_frames), self.time_s - begin
 
     def answer_by_pointing(self, answer: str) -> PointRecord:
         """Evaluation's answer: point at the object named where it was last seen, then retract; the record
