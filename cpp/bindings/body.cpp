@@ -44,6 +44,8 @@ void bind_body(py::module_& m) {
       .def_readonly("shoulder_site", &RobotDescription::shoulder_site)
       .def_readonly("elbow_site", &RobotDescription::elbow_site)
       .def_readonly("other_hand_geoms", &RobotDescription::other_hand_geoms)
+      .def_readonly("upper_arm_geom", &RobotDescription::upper_arm_geom)
+      .def_readonly("lower_arm_geom", &RobotDescription::lower_arm_geom)
       .def_readonly("arm_rest", &RobotDescription::arm_rest)
       .def_readonly("neck_joints", &RobotDescription::neck_joints)
       .def_readonly("pan_joint", &RobotDescription::pan_joint)

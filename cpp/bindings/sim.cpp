@@ -153,6 +153,9 @@ void bind_sim(py::module_& m) {
       .def("forward_kinematics", &World::forward_kinematics)
       .def("site_position", &World::site_position, py::arg("name"), "World position of a site [m].")
       .def(
+          "geom_pose", [](const World& w, const std::string& name) { return w.geom_pose(name).matrix(); },
+          py::arg("name"), "4x4 geom-to-world transform (the geom's own axes; a capsule's along z) [m].")
+      .def(
           "camera_pose", [](const World& w, const std::string& name) { return w.camera_pose(name).matrix(); },
           py::arg("name"), "4x4 camera-to-world transform, vision axes (x right, y down, z forward) [m].")
       .def("set_controls", &World::set_controls, py::arg("ctrl"))
@@ -160,6 +163,8 @@ void bind_sim(py::module_& m) {
       .def_property_readonly("time", &World::time)
       .def_property_readonly("timestep", &World::timestep)
       .def("reset_to_keyframe", &World::reset_to_keyframe, py::arg("name"))
+      .def("set_geom_colour", &World::set_geom_colour, py::arg("geom"), py::arg("rgba"),
+           "Paints a geom one colour (RGBA in [0, 1]; its material dropped) in what the cameras render next.")
       .def_property_readonly("warning_count", &World::warning_count);
   bind_simulator(m);
 }

@@ -153,6 +153,8 @@ RobotDescription RobotDescription::load(const std::string& path) {
   d.shoulder_site = r.text("arm.shoulder_site");
   d.elbow_site = r.text("arm.elbow_site");
   d.other_hand_geoms = r.names("arm.other_hand_geoms", false);
+  d.upper_arm_geom = r.text("arm.upper_arm_geom", false);
+  d.lower_arm_geom = r.text("arm.lower_arm_geom", false);
   d.arm_rest = r.vector("arm.rest");
   if (d.arm_rest.size() != d.arm_joints.size()) r.fail("arm.rest", "must give one position per arm joint");
 

@@ -43,7 +43,8 @@ struct RobotDescription {
   std::string shoulder_site;
   std::string elbow_site;
   std::vector<std::string> other_hand_geoms;
-  std::vector<double> arm_rest;  ///< [rad, or m] per arm joint: the arm out of the cameras' view
+  std::string upper_arm_geom, lower_arm_geom;  ///< the segments a camera sees of the arm; "" if not named
+  std::vector<double> arm_rest;                ///< [rad, or m] per arm joint: the arm out of the cameras' view
 
   std::vector<std::string> neck_joints;
   std::string pan_joint, tilt_joint;

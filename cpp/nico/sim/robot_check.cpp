@@ -14,7 +14,7 @@ void check_description(const World& world, const body::RobotDescription& robot) 
   };
   for (const auto& joint : robot.named_joints()) need(mjOBJ_JOINT, "joint", joint);
   for (const auto& site : {robot.hand_site, robot.shoulder_site, robot.elbow_site}) need(mjOBJ_SITE, "site", site);
-  need(mjOBJ_GEOM, "geom", robot.hand_geom);
+  for (const auto& geom : {robot.hand_geom, robot.upper_arm_geom, robot.lower_arm_geom}) need(mjOBJ_GEOM, "geom", geom);
   for (const auto& geom : robot.other_hand_geoms) need(mjOBJ_GEOM, "geom", geom);
   for (const auto& camera : {robot.left_camera, robot.right_camera, robot.foveal_camera})
     need(mjOBJ_CAMERA, "camera", camera);

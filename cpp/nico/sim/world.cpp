@@ -70,6 +70,20 @@ Eigen::Vector3d World::site_position(const std::string& name) const {
   return Eigen::Map<const Eigen::Vector3d>(data_->site_xpos + 3 * id);
 }
 
+void World::set_geom_colour(const std::string& geom, const Eigen::Vector4d& rgba) {
+  const int id = id_of(mjOBJ_GEOM, geom);
+  model_->geom_matid[id] = -1;  // a material's colour overrides geom_rgba
+  for (int k = 0; k < 4; ++k) model_->geom_rgba[4 * id + k] = static_cast<float>(rgba[k]);
+}
+
+Eigen::Isometry3d World::geom_pose(const std::string& name) const {
+  const int id = id_of(mjOBJ_GEOM, name);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data_->geom_xmat + 9 * id);
+  pose.translation() = Eigen::Map<const Eigen::Vector3d>(data_->geom_xpos + 3 * id);
+  return pose;
+}
+
 Eigen::Isometry3d World::camera_pose(const std::string& name) const { return camera_pose(id_of(mjOBJ_CAMERA, name)); }
 
 Eigen::Isometry3d World::camera_pose(int camera) const {

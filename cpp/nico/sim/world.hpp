@@ -42,6 +42,8 @@ class World {
   void forward_kinematics();
   /// World position of a named site [m]; throws std::out_of_range if absent.
   Eigen::Vector3d site_position(const std::string& name) const;
+  /// Pose of a named geom in the world frame (its own axes: a capsule's runs along z) [m].
+  Eigen::Isometry3d geom_pose(const std::string& name) const;
 
   /// Pose of a named camera in the world frame, vision axes (x right, y down, z forward) [m]; up to date
   /// with the joint positions after forward_kinematics() or step(). Throws std::out_of_range if absent.
@@ -69,6 +71,9 @@ class World {
 
   /// Changes a joint's position limits at run time (index in joints()) [rad or m].
   void set_joint_range(int joint, double range_min, double range_max);
+  /// Paints a geom one colour at run time (RGBA in [0, 1]), its material dropped: what the cameras render
+  /// next. Throws std::out_of_range if the model has no such geom.
+  void set_geom_colour(const std::string& geom, const Eigen::Vector4d& rgba);
 
  private:
   int id_of(int object_type, const std::string& name) const;

@@ -58,6 +58,8 @@ TEST(RobotDescription, NicosNamesItsRolesAndMotors) {
   EXPECT_EQ(nico.name, "Nico");
   EXPECT_EQ(nico.arm_joints.size(), 6u);
   EXPECT_EQ(nico.neck_joints.size(), 4u);
+  EXPECT_EQ(nico.upper_arm_geom, "right_upper_arm");
+  EXPECT_EQ(nico.lower_arm_geom, "right_forearm");
   EXPECT_EQ(nico.scene("reach"), kNico + "/scene_reach.xml");
   EXPECT_NE(error_of([&] { nico.scene("kitchen"); }).find("reach"), std::string::npos);  // lists the roles
   EXPECT_DOUBLE_EQ(nico.motor("left_eye_pan").gear_ratio, 76.0);

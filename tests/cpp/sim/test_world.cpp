@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
 #include <fstream>
 
@@ -47,4 +48,29 @@ TEST(World, RejectsBadInput) {
   Eigen::VectorXd q = world.joint_positions();
   q[0] = std::nan("");
   EXPECT_THROW(world.set_joint_positions(q), std::invalid_argument);
+}
+
+TEST(World, AGeomsPoseFollowsItsJointsOnly) {
+  World world(kScene);
+  world.reset_to_keyframe("babble");
+  const Eigen::Isometry3d forearm = world.geom_pose("right_forearm"), upper = world.geom_pose("right_upper_arm");
+  Eigen::VectorXd q = world.joint_positions();
+  q[world.joint_index("right_elbow_pitch")] += 0.5;
+  world.set_joint_positions(q);
+  world.forward_kinematics();
+  // the elbow turns the forearm's axis (its z) by the joint's angle and leaves the upper arm where it was
+  const double turned = std::acos(forearm.linear().col(2).dot(world.geom_pose("right_forearm").linear().col(2)));
+  EXPECT_NEAR(turned, 0.5, 1e-9);
+  EXPECT_TRUE(world.geom_pose("right_upper_arm").isApprox(upper, 1e-12));
+  EXPECT_THROW(world.geom_pose("no_such_geom"), std::out_of_range);
+}
+
+TEST(World, APaintedGeomDropsItsMaterialForTheColour) {
+  World world(kScene);
+  world.set_geom_colour("right_forearm", Eigen::Vector4d(1.0, 0.45, 0.75, 1.0));
+  const mjModel* m = world.mj_model();
+  const int id = mj_name2id(m, mjOBJ_GEOM, "right_forearm");
+  EXPECT_EQ(m->geom_matid[id], -1);
+  EXPECT_FLOAT_EQ(m->geom_rgba[4 * id + 1], 0.45f);
+  EXPECT_THROW(world.set_geom_colour("no_such_geom", Eigen::Vector4d::Ones()), std::out_of_range);
 }
