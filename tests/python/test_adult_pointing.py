@@ -48,6 +48,8 @@ def test_adult_pointing_turns_the_forearm_onto_the_target_line_with_the_elbow_be
     assert np.median(angles) < 3.0
     for r in results:
         assert r.theta[ELBOW_COLUMN] == pytest.approx(arm.mid_range_deg[ELBOW_COLUMN])  # held bent
+        assert len(r.path) == r.steps + 1  # every posture passed, from the start to the end
+        assert r.path[0] == pytest.approx(arm.mid_range_deg) and r.path[-1] == pytest.approx(r.theta)
         assert np.all(r.theta >= arm.limits_deg[:, 0]) and np.all(r.theta <= arm.limits_deg[:, 1])
     infant = [  # pointing.point_at's pointing, with the exact f and J
         control.point(

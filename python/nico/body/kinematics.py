@@ -99,6 +99,16 @@ class ArmKinematics:
         self(theta_deg)
         return to_eye_mm(self.eye_from_world, self.world.site_position(self.robot.elbow_site))
 
+    def lower_arm_mm(self, theta_deg: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The lower arm's geom at posture θ, in the eye frame: its centre [mm] and its axis (unit), directed
+        towards the hand ball (evaluation only: what the taped lower arm is seen against)."""
+        hand = self(theta_deg)
+        pose = np.asarray(self.world.geom_pose(self.robot.lower_arm_geom))
+        centre = to_eye_mm(self.eye_from_world, pose[:3, 3])
+        axis = self.eye_from_world[:3, :3] @ pose[:3, 2]
+        axis /= np.linalg.norm(axis)
+        return centre, axis if axis @ (hand - centre) >= 0 else -axis
+
     def jacobian(self, theta_deg: np.ndarray) -> np.ndarray:
         """J = ∂f/∂θ, 3 × d [mm/deg], by central differences."""
         theta = np.asarray(theta_deg, dtype=float)

@@ -17,7 +17,7 @@ from nico.body.kinematics import ArmKinematics
 from nico.core import control, model_selection, robot_description, vision
 from nico.core.geometry import rotation_matrices
 from nico.core.robot_description import RobotDescription
-from nico.experiments import pointing_step, straight_and_curved
+from nico.experiments import arm_visibility, pointing_step, seen_stop, straight_and_curved
 from nico.experiments.figures import pyplot, save_figure
 from nico.experiments.thesis_numbers import thesis
 from nico.skills.babbling import BabbleDataset
@@ -31,6 +31,7 @@ from nico.skills.reaching import reachability
 class ReachConfig:
     targets: int = 100  #: reachable targets per test
     pointing_targets: int = 20  #: out-of-reach targets
+    seen_stop_targets: int = 10  #: of those, pointed at with both cameras rendered at every posture
     seed: int = 100  #: seeds the targets (apart from babbling's seed)
     spread: float = float(thesis("sec4_3_physical.spread"))
     step_size: float = 10.0  #: mm, blind ITGA (Fig. 4.8)
@@ -180,6 +181,11 @@ def run(
     far = np.array([t for _, t in pointing_paths["blind"]])
     step_runs = pointing_step.run(model.net, ArmKinematics(), far)
     tests["pointing_step"] = step_runs["metrics"]
+    say("§5.2: pointing stopped where the robot sees its lower arm aligned with the target")
+    tests["seen_stop"] = seen_stop.run(model.net, far[: config.seen_stop_targets], width)["metrics"]
+    say("Fig. 5.10: what the right camera sees of the arm while babbling")
+    visibility = arm_visibility.run(dataset.theta_deg, width, config.seed + 5)
+    tests["fig5_10"] = visibility["metrics"]
     say("reachable-or-not classifier")
     tests["reachability"] = reachability.evaluate(
         model.net,
@@ -215,6 +221,7 @@ def run(
         "neck": neck,
         "pointing_paths": pointing_paths,
         "pointing_step": step_runs,
+        "fig5_10": visibility,
     }
 
 
@@ -420,6 +427,7 @@ def _figures(result: dict, folder: Path) -> dict[str, Path]:
         ),
     }
     out["fig5_9"] = pointing_step.figure(result["pointing_step"], folder / "fig5_9.png")
+    out["fig5_10"] = arm_visibility.figure(result["fig5_10"], folder / "fig5_10.png")
     neck = result["neck"]
     if neck is not None:
         i = straight_and_curved.representative(neck["head_fixed"], neck["guided"])

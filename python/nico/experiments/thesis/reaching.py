@@ -29,6 +29,12 @@ def prefetch(ctx: Context) -> None:
         ctx.dataset(babble_config(ctx, False, "outline"))
 
 
+def _true_angle(movement: dict) -> str:
+    """The true lower arm's angle to the target where the seen one stopped the movement, if any did."""
+    angle = movement["stopped_true_forearm_angle_deg_mean"]
+    return "" if angle is None else f"; where it stopped, the true lower arm lay {angle:.1f}° off on average"
+
+
 def headline(metrics: dict) -> dict:
     """`nico experiment reach-summary`'s numbers, under the names scripts rely on, from run()'s metrics."""
     names = {
@@ -52,7 +58,10 @@ def headline(metrics: dict) -> dict:
 def run(ctx: Context) -> Outcome:
     prefetch(ctx)
     config = reach_experiment.ReachConfig(
-        targets=10 if ctx.quick else 100, pointing_targets=5 if ctx.quick else 20, seed=ctx.seed + 100
+        targets=10 if ctx.quick else 100,
+        pointing_targets=5 if ctx.quick else 20,
+        seen_stop_targets=2 if ctx.quick else 10,
+        seed=ctx.seed + 100,
     )
     ctx.status("reaching: waiting for babbling (head fixed, then with the neck)")
     base = ctx.dataset(babble_config(ctx, False)).result()
@@ -78,6 +87,8 @@ def run(ctx: Context) -> Outcome:
     pointing = t["pointing"]["blind"]
     fig54, steps = t["fig5_4"], t["pointing_step"]
     fixed, adaptive = steps["fixed"], steps["adaptive"]
+    vis, seen = t["fig5_10"], t["seen_stop"]
+    eq5_9, held = seen["eq5_9"], seen["elbow_held"]
     aimed = t["pointing"]["blind_aimed"]
     outline_blind = t.get("outline_babbling")
     c = base.config
@@ -150,6 +161,26 @@ def run(ctx: Context) -> Outcome:
             f"{steps['eq5_9']['sign_changes_median']:g} crossings); the thesis saw the oscillation on the "
             "physical Nico"
         ),
+        "reaching.fig5_10_lower_arm_dominant": (
+            f"every one of the {vis['frames']} head-fixed babbling postures rendered at {vis['width']} px "
+            "by the right camera, the upper arm red and the lower arm pink (Fig. 5.10's caption); the "
+            f"taped arm seen in {vis['arm_seen_fraction']:.0%} of the frames, its lower part on "
+            f"{vis['image_fraction_lower_mean']:.1%} and its upper part on "
+            f"{vis['image_fraction_upper_mean']:.1%} of the image on average"
+        ),
+        "reaching.fig5_10_upper_arm_barely_seen": "a frame without the taped arm counts as one",
+        "reaching.seen_stop_eq5_9": (
+            f"{seen['targets']} out-of-reach targets, both cameras rendered at every posture at "
+            f"{seen['width']} px; the lower arm is aligned when it points at the target's image within 3° "
+            f"in both images. {eq5_9['stopped_fraction']:.0%} of the movements stopped on it; the elbow "
+            f"at the stop {eq5_9['median_elbow_deg_at_stop']:.0f}° (median; 0° is straight)"
+            + _true_angle(eq5_9)
+        ),
+        "reaching.seen_stop_elbow_held": (
+            "the shoulder turned with the elbow held (f~'s elbow aims it): "
+            f"{held['stopped_bent_fraction']:.0%} stopped with the elbow bent; the seen direction is lost "
+            "where the lower arm leaves the view or is seen end on" + _true_angle(held)
+        ),
         "reaching.neck_9_over_6_inputs": (
             f"{t['neck']['heldout_rmse_9input_mm']:.1f} against {t['neck']['heldout_rmse_6input_mm']:.1f} mm"
         ),
@@ -171,5 +202,5 @@ def run(ctx: Context) -> Outcome:
             f"{outline_blind['hidden_units']} units, mean {outline_blind['mean_mm']:.2f} mm, max "
             f"{outline_blind['max_mm']:.1f} mm"
         )
-    names = ("fig_knee", "fig_errors", "fig5_4", "fig_pointing", "fig5_9")
+    names = ("fig_knee", "fig_errors", "fig5_4", "fig_pointing", "fig5_9", "fig5_10")
     return Outcome(m, notes, [files[k] for k in names if k in files])

@@ -27,6 +27,7 @@ class AdultPointing:
     steps: int
     aligned: bool  #: the forearm angle, as f̃ sees it, fell below the tolerance
     forearm_angle_deg: float  #: the angle at the end between elbow -> hand and elbow -> target, as f̃ sees it
+    path: list[np.ndarray]  #: the postures the movement passed, from theta0 to theta [deg]
 
 
 def circumcentre(a: np.ndarray, b: np.ndarray, c: np.ndarray) -> np.ndarray:
@@ -73,12 +74,13 @@ def adult_point(
     elbow_range = tuple(limits[ELBOW_COLUMN])
     columns = list(SHOULDER_COLUMNS)
     theta = np.array(theta0, dtype=float)
+    path = [theta.copy()]
     for step in range(max_steps):
         hand = np.asarray(forward(theta), dtype=float)
         elbow = elbow_from_model(forward, theta, elbow_range)
         angle = control.pointing_angle(elbow, hand, target)
         if angle < tolerance_deg:
-            return AdultPointing(theta, step, True, angle)
+            return AdultPointing(theta, step, True, angle, path)
         to_target = target - elbow
         aim = elbow + np.linalg.norm(hand - elbow) * to_target / np.linalg.norm(to_target)
         dx = aim - hand
@@ -86,5 +88,6 @@ def adult_point(
         j = np.asarray(jacobian(theta), dtype=float)[:, columns]
         theta[columns] += j.T @ np.linalg.solve(j @ j.T + damping**2 * np.eye(3), dx)
         theta = np.clip(theta, limits[:, 0], limits[:, 1])
+        path.append(theta.copy())
     angle = control.pointing_angle(elbow_from_model(forward, theta, elbow_range), forward(theta), target)
-    return AdultPointing(theta, max_steps, angle < tolerance_deg, angle)
+    return AdultPointing(theta, max_steps, angle < tolerance_deg, angle, path)
