@@ -68,13 +68,13 @@ def test_the_seen_lower_arm_points_where_the_true_one_does(arm, seen, seen_postu
 def test_pointing_stops_at_the_first_posture_seen_aligned(arm, seen, seen_postures):
     at = next(q for q in seen_postures if seen.angle_deg(q, _on_the_line(arm, q)) < TOLERANCE_DEG)
     target = _on_the_line(arm, at)
-    away = next(q for q in seen_postures if (seen.angle_deg(q, target) or 180.0) > 10.0)
+    away = next(q for q in seen_postures if (seen.angle_deg(q, target) or 0.0) > 10.0)  # seen, not aligned
     stop = stop_when_aligned([away, at, away], target, seen)
     assert (stop.step, stop.aligned) == (1, True)
     assert stop.theta == pytest.approx(at)
-    assert stop.seen_angle_deg < TOLERANCE_DEG
+    assert stop.seen_angle_deg < TOLERANCE_DEG and stop.seen_postures == 2
     never = stop_when_aligned([away, away], target, seen)
-    assert (never.step, never.aligned) == (1, False)
+    assert (never.step, never.aligned, never.seen_postures) == (1, False, 2)
 
 
 def test_a_bad_target_or_path_is_refused(seen, seen_postures):

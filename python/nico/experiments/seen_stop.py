@@ -65,6 +65,7 @@ def run(net: learning.Rbfn, targets: np.ndarray, width: int) -> dict:
                     "stop_step": stop.step,
                     "stopped": stop.aligned,
                     "seen_angle_deg": stop.seen_angle_deg,
+                    "seen_postures": stop.seen_postures,
                     "elbow_deg_at_stop": float(stop.theta[ELBOW_COLUMN]),
                     "elbow_deg_at_end": float(path[-1][ELBOW_COLUMN]),
                     "true_forearm_angle_deg_at_stop": true_forearm_angle_deg(arm, stop.theta, t),
@@ -82,6 +83,8 @@ def _summary(runs: list[dict]) -> dict:
     stopped = [r for r in runs if r["stopped"]]
     return {
         "stopped_fraction": len(stopped) / len(runs),
+        # of the postures looked at (up to each stop), those at which the lower arm and the hand were seen
+        "seen_fraction": sum(r["seen_postures"] for r in runs) / sum(r["stop_step"] + 1 for r in runs),
         "stopped_bent_fraction": float(
             np.mean([r["stopped"] and r["elbow_deg_at_stop"] >= BENT_DEG for r in runs])
         ),

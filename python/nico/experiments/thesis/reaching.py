@@ -29,10 +29,16 @@ def prefetch(ctx: Context) -> None:
         ctx.dataset(babble_config(ctx, False, "outline"))
 
 
-def _true_angle(movement: dict) -> str:
-    """The true lower arm's angle to the target where the seen one stopped the movement, if any did."""
+def _seen(movement: dict) -> str:
+    """How often the robot saw its lower arm along the movements, and the true lower arm's angle to the
+    target where the seen one stopped them, if any did."""
+    seen = (
+        f"; the lower arm and the hand seen in both images at {movement['seen_fraction']:.0%} of the "
+        "postures passed (elsewhere it is out of view, cut to a stub by the image's edge, or seen too "
+        "nearly end on to show a direction)"
+    )
     angle = movement["stopped_true_forearm_angle_deg_mean"]
-    return "" if angle is None else f"; where it stopped, the true lower arm lay {angle:.1f}° off on average"
+    return seen + ("" if angle is None else f"; where it stopped, the true lower arm lay {angle:.1f}° off")
 
 
 def headline(metrics: dict) -> dict:
@@ -173,13 +179,12 @@ def run(ctx: Context) -> Outcome:
             f"{seen['targets']} out-of-reach targets, both cameras rendered at every posture at "
             f"{seen['width']} px; the lower arm is aligned when it points at the target's image within 3° "
             f"in both images. {eq5_9['stopped_fraction']:.0%} of the movements stopped on it; the elbow "
-            f"at the stop {eq5_9['median_elbow_deg_at_stop']:.0f}° (median; 0° is straight)"
-            + _true_angle(eq5_9)
+            f"where they stopped or ended {eq5_9['median_elbow_deg_at_stop']:.0f}° (median; 0° is straight)"
+            + _seen(eq5_9)
         ),
         "reaching.seen_stop_elbow_held": (
             "the shoulder turned with the elbow held (f~'s elbow aims it): "
-            f"{held['stopped_bent_fraction']:.0%} stopped with the elbow bent; the seen direction is lost "
-            "where the lower arm leaves the view or is seen end on" + _true_angle(held)
+            f"{held['stopped_bent_fraction']:.0%} stopped with the elbow bent" + _seen(held)
         ),
         "reaching.neck_9_over_6_inputs": (
             f"{t['neck']['heldout_rmse_9input_mm']:.1f} against {t['neck']['heldout_rmse_6input_mm']:.1f} mm"

@@ -65,6 +65,7 @@ class SeenStop:
     step: int  #: its index in the path
     aligned: bool  #: the seen lower arm came within the tolerance (else the movement ran to its end)
     seen_angle_deg: float | None  #: the seen angle there (None: the lower arm or the hand not seen)
+    seen_postures: int  #: of the step + 1 postures looked at, those at which the lower arm and hand were seen
 
 
 def stop_when_aligned(
@@ -82,9 +83,10 @@ def stop_when_aligned(
         raise ValueError("stop_when_aligned: the target must be finite")
     if len(path_deg) == 0:
         raise ValueError("stop_when_aligned: the path is empty")
-    angle = None
+    angle, seen_postures = None, 0
     for step, theta in enumerate(path_deg):
         angle = seen.angle_deg(theta, target)
+        seen_postures += angle is not None
         if angle is not None and angle < tolerance_deg:
-            return SeenStop(np.asarray(theta, dtype=float), step, True, angle)
-    return SeenStop(np.asarray(path_deg[-1], dtype=float), len(path_deg) - 1, False, angle)
+            return SeenStop(np.asarray(theta, dtype=float), step, True, angle, seen_postures)
+    return SeenStop(np.asarray(path_deg[-1], dtype=float), len(path_deg) - 1, False, angle, seen_postures)
