@@ -1,6 +1,8 @@
 """Motor babbling on the simulated Nico: what is kept, how it is perceived, the gyro-derived
 head rotation, and the dataset file."""
 
+import zipfile
+
 import numpy as np
 import pytest
 from nico.body.kinematics import ARM_JOINTS
@@ -100,6 +102,12 @@ def test_dataset_round_trips_and_rejects_bad_files(analytic, tmp_path):
     broken.save(bad)
     with pytest.raises(DatasetError, match="x_mm"):
         BabbleDataset.load(bad)
+    raw = tmp_path / "raw.npz"  # a member that is not a .npy array: np.load gives back its bytes
+    with zipfile.ZipFile(path) as source, zipfile.ZipFile(raw, "w") as target:
+        for item in source.namelist():
+            target.writestr(item, b"plain bytes" if item == "theta_deg.npy" else source.read(item))
+    with pytest.raises(DatasetError, match="theta_deg"):
+        BabbleDataset.load(raw)
 
 
 def test_bad_configuration_is_refused():

@@ -176,6 +176,9 @@ class BabbleDataset:
             )
         if not isinstance(meta.get("config"), dict) or not isinstance(meta.get("stats"), dict):
             raise DatasetError(f"{path}: its metadata lacks the config or the stats")
+        raw = [name for name, array in arrays.items() if not isinstance(array, np.ndarray)]
+        if raw:  # np.load hands back a zip member that is not a .npy file as its bytes
+            raise DatasetError(f"{path}: member '{raw[0]}' is not an array")
         n = len(arrays["theta_deg"]) if arrays["theta_deg"].ndim == 2 else -1
         config = meta["config"]
         widths = {
