@@ -69,11 +69,16 @@ def replay(
         reach = subprocess.Popen(command, stdout=out, stderr=subprocess.STDOUT)
         try:
             _handshake(bus, statuses, reach)
-            player = subprocess.run(
-                [PLAYER, "-l", url, "-e", INPUTS, "-s", str(speed), str(log)], capture_output=True, text=True
+            player = subprocess.Popen(
+                [PLAYER, "-l", url, "-e", INPUTS, "-s", str(speed), str(log)],
+                stdout=subprocess.DEVNULL,
+                stderr=subprocess.PIPE,
+                text=True,
             )
+            while player.poll() is None:  # take commands as they come: a long log overflows the socket buffer
+                bus.handle_timeout(50)
             if player.returncode != 0:
-                raise ReplayError(f"lcm-logplayer failed: {player.stderr.strip()}")
+                raise ReplayError(f"lcm-logplayer failed: {player.stderr.read().strip()}")
             end = time.monotonic() + 5.0  # the last commands' way back
             while len(replayed) < len(recorded) and time.monotonic() < end:
                 bus.handle_timeout(50)
