@@ -33,7 +33,8 @@ namespace {
 
 volatile std::sig_atomic_t g_stop = 0;
 constexpr double kGuardSeconds = 2e-3;
-constexpr int kMaxMessagesPerTick = 100;  // bounds the tick's intake under a flood
+constexpr int kMaxMessagesPerTick = 100;     // bounds the tick's intake under a flood
+constexpr double kDegPerRad = 180.0 / M_PI;  // one factor, as numpy.degrees: limits equal to a Python caller's
 void on_signal(int) { g_stop = 1; }
 
 std::vector<std::string> split(const std::string& text) {
@@ -65,8 +66,8 @@ nico::control::JointLimits limits_deg(const nico::drivers::JointTable& table, co
   limits.upper.resize(static_cast<Eigen::Index>(joints.size()));
   for (std::size_t j = 0; j < joints.size(); ++j) {
     const auto& spec = table.at(joints[j]);
-    limits.lower(static_cast<Eigen::Index>(j)) = spec.range_min * 180.0 / M_PI;
-    limits.upper(static_cast<Eigen::Index>(j)) = spec.range_max * 180.0 / M_PI;
+    limits.lower(static_cast<Eigen::Index>(j)) = spec.range_min * kDegPerRad;
+    limits.upper(static_cast<Eigen::Index>(j)) = spec.range_max * kDegPerRad;
   }
   return limits;
 }
@@ -100,13 +101,14 @@ void print_json(const nico::runtime::LoopStatistics& s, const nico::nodes::Reach
 int main(int argc, char** argv) {
   std::string url, model_path, joint_table_path, stereo_rig_path, robot_path = nico::apps::default_robot_path();
   std::vector<std::string> joints, neck_joints;
-  std::vector<double> neck_reference;
+  std::vector<double> neck_reference, eye_in_imu;
   nico::control::HeadCompensationOptions head;
   double duration = 0.0, rate = 10.0, max_age = 0.5, watchdog = 0.3, retarget_mm = 1.0;
   double kappa_threshold = nico::control::TruncationOptions{}.kappa_threshold;
   double fine_switch_mm = 0.0;
   nico::control::FinePhaseOptions fine;
   bool quiet = false, json = false, pointing = false, from_encoders = false, lockstep = false;
+  bool redistribute = false, restart_on_unseen_target = false;
   nico::control::ItgaOptions itga;
   itga.max_steps = 300;
   CLI::App app(
@@ -158,6 +160,15 @@ int main(int argc, char** argv) {
       ->type_name("MM")
       ->check(nico::apps::positive())
       ->capture_default_str();
+  app.add_option("--fine-tolerance", fine.itga.tolerance,
+                 "the fine phase also ends once the hand (seen, or predicted) is this close to the target [mm]; 0: "
+                 "only by confirmed arrival")
+      ->type_name("MM")
+      ->check(nico::apps::non_negative())
+      ->capture_default_str();
+  app.add_flag("--redistribute-at-limits", redistribute,
+               "in both phases, a joint a step would take past its limit is held there and the rest of the step is "
+               "re-solved over the other joints, instead of being lost to the clamp");
   app.add_option("--stereo-rig", stereo_rig_path,
                  "stereo rig YAML (OpenCV's, e.g. the cameras stage's stereo.yaml: the robot's own calibration): "
                  "find the hand ball in NICO_STEREO pairs (visual feedback); its intrinsics are scaled to the frames' "
@@ -183,6 +194,12 @@ int main(int argc, char** argv) {
       ->type_name("DEG,...")
       ->delimiter(',')
       ->default_str("the first posture received");
+  app.add_option("--eye-in-imu", eye_in_imu,
+                 "the eye frame's axes in the gyro's frame (v_gyro = E v_eye), E's 9 entries row by row")
+      ->type_name("E00,...,E22")
+      ->delimiter(',')
+      ->expected(9)
+      ->default_str("the robot's head.eye_in_gyro");
   app.add_option("--neck-moving-deg", head.neck_moving_deg,
                  "a gyro sample is integrated when a neck joint moved more than this since the previous one [deg]")
       ->type_name("DEG")
@@ -206,6 +223,11 @@ int main(int argc, char** argv) {
   app.add_flag("--from-encoders", from_encoders,
                "step every tick from the measured NICO_JOINT_STATE instead of theta~ (servos that sag short of "
                "their commands then cancel the small steps near the target)");
+  app.add_flag("--restart-on-unseen-target", restart_on_unseen_target,
+               "an unseen NICO_TARGET (valid false) starts over as a new controller: the reach under way is dropped "
+               "and the head rotation is integrated afresh from the next gyro sample (a robot that sends one as it "
+               "begins to look for each target, as nico's RobotReacher does, gets every reach compensated for its "
+               "own head turn alone)");
   app.add_flag("--lockstep", lockstep,
                "tick once per NICO_TICK (tick_t), at its utime, instead of at --rate on the wall clock: driven by a "
                "lock-step simulation, or by a log played back (lcm-logplayer); freshness is judged against the newest "
@@ -227,7 +249,8 @@ int main(int argc, char** argv) {
   if (joints.empty()) joints = robot.arm_joints;
   if (neck_joints.empty()) neck_joints = robot.neck_joints;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) head.eye_in_imu(i, j) = robot.eye_in_gyro[i][j];
+    for (int j = 0; j < 3; ++j)
+      head.eye_in_imu(i, j) = eye_in_imu.empty() ? robot.eye_in_gyro[i][j] : eye_in_imu[3 * i + j];
   if (!neck_reference.empty() && neck_reference.size() != neck_joints.size()) {
     std::cerr << "nico-reach: --neck-reference has " << neck_reference.size() << " angles for " << neck_joints.size()
               << " neck joints\n";
@@ -256,6 +279,7 @@ int main(int argc, char** argv) {
       if (app.count("--kappa-threshold")) options.pointing->kappa_threshold = kappa_threshold;
     }
     options.itga.limits = limits_deg(table, joints);
+    if (redistribute) options.itga.redistribute_at_limits = fine.itga.redistribute_at_limits = true;
     if (fine_switch_mm > 0.0) {
       if (pointing) throw std::invalid_argument("--fine-phase and --point exclude each other: pointing has one phase");
       fine.switch_mm = fine_switch_mm;
@@ -275,6 +299,7 @@ int main(int argc, char** argv) {
     node_options.retarget_mm = retarget_mm;
     node_options.integrate_commands = !from_encoders;
     node_options.lockstep = lockstep;
+    node_options.restart_on_unseen_target = restart_on_unseen_target;
     nico::nodes::ReachNode node(controller, bus, node_options);
     if (!stereo_rig_path.empty()) node.set_stereo_rig(nico::vision::load_stereo_yaml(stereo_rig_path));
     if (!quiet) {

@@ -44,8 +44,9 @@ void bind_nodes(py::module_& m) {
            "message from power-on, stamped with the simulated clock.")
       .def("publish_calibration", &LockstepDriver::publish_calibration, py::arg("joints"))
       .def("deliver", &LockstepDriver::deliver, "Dispatches every message pending on the bus now.")
-      .def("announce_state", &LockstepDriver::announce_state,
-           "Publishes the current joint state again, for a node that has just joined the bus.")
+      .def("announce_state", &LockstepDriver::announce_state, py::arg("imu") = false,
+           "Publishes the current joint state again, for a node that has just joined the bus; with `imu`, the "
+           "newest gyro sample after it.")
       .def_property_readonly("utime", &LockstepDriver::utime, "The simulated clock now [us].")
       .def_property_readonly("message_counts", &LockstepDriver::message_counts,
                              "Messages published on the bus so far, by channel.")
@@ -62,20 +63,27 @@ void bind_nodes(py::module_& m) {
       .def_readonly("watchdog_trips", &nodes::ReachNodeCounters::watchdog_trips)
       .def_property_readonly("stale_messages", &nodes::ReachNodeCounters::stale_messages);
   py::class_<nodes::ReachNode>(m, "ReachNode",
-                               "nico-reach's node on a lock-step robot's bus: it takes NICO_JOINT_STATE, NICO_IMU "
-                               "and NICO_HAND, runs one iteration of `controller` per tick(), and publishes "
+                               "nico-reach's node on a lock-step robot's bus: it takes NICO_JOINT_STATE, NICO_IMU, "
+                               "NICO_TARGET (with NICO_TARGET_FINE) and NICO_HAND, runs one iteration of `controller` "
+                               "per tick() (lock-step: per NICO_TICK), and publishes "
                                "NICO_JOINT_COMMAND and NICO_REACH_STATUS, judging freshness by the simulated clock.")
       .def(py::init([](control::ReachController& controller, LockstepDriver& robot, std::vector<std::string> joints,
-                       std::vector<std::string> neck_joints, bool integrate_commands) {
+                       std::vector<std::string> neck_joints, bool integrate_commands, bool lockstep,
+                       bool restart_on_unseen_target) {
              nodes::ReachNodeOptions options;
              options.joints = std::move(joints);
              options.neck_joints = std::move(neck_joints);
              options.integrate_commands = integrate_commands;
              options.clock = [&robot] { return robot.utime(); };
+             options.lockstep = lockstep;
+             options.restart_on_unseen_target = restart_on_unseen_target;
              return std::make_unique<nodes::ReachNode>(controller, robot.bus(), options);
            }),
            py::arg("controller"), py::arg("robot"), py::arg("joints"), py::arg("neck_joints"),
-           py::arg("integrate_commands") = true, py::keep_alive<1, 2>(), py::keep_alive<1, 3>())
+           py::arg("integrate_commands") = true, py::arg("lockstep") = false,
+           py::arg("restart_on_unseen_target") = false, py::keep_alive<1, 2>(), py::keep_alive<1, 3>(),
+           "lockstep: it ticks on NICO_TICK (tick_t) as nico-reach --lockstep does; restart_on_unseen_target: "
+           "nico-reach --restart-on-unseen-target.")
       .def("tick", &nodes::ReachNode::tick, py::arg("utime"))
       .def_property_readonly("last_tick", &nodes::ReachNode::last_tick, py::return_value_policy::copy)
       .def_property_readonly("holding", &nodes::ReachNode::holding)

@@ -33,6 +33,8 @@ void bind_loop_and_drivers(py::module_& m) {
   m.attr("STEREO_CHANNEL") = kStereoChannel;
   m.attr("LOOP_STATS_CHANNEL") = kLoopStatsChannel;
   m.attr("TARGET_CHANNEL") = kTargetChannel;
+  m.attr("TARGET_FINE_CHANNEL") = kTargetFineChannel;
+  m.attr("TICK_CHANNEL") = kTickChannel;
   m.attr("HAND_CHANNEL") = kHandChannel;
   m.attr("REACH_STATUS_CHANNEL") = kReachStatusChannel;
 

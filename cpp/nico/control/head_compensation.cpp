@@ -54,6 +54,12 @@ void HeadCompensator::update(int64_t utime_us, const Eigen::Vector3d& rate_rad_s
   }
 }
 
+void HeadCompensator::restart() {
+  gyro_.reset();
+  neck_deg_.reset();
+  neck_moving_ = false;
+}
+
 Eigen::Matrix3d HeadCompensator::rotation() const {
   if (options_.scheme == HeadCompensation::kOff || !gyro_) return Eigen::Matrix3d::Identity();
   const Eigen::Matrix3d& e = options_.eye_in_imu;

@@ -45,6 +45,9 @@ class HeadCompensator {
   /// std::invalid_argument, changing nothing, on non-finite input, a neck posture of another size than the first,
   /// or a utime older than the previous one.
   void update(int64_t utime_us, const Eigen::Vector3d& rate_rad_s, const Eigen::VectorXd& neck_deg);
+  /// Forgets the samples, as a new compensator would (the reference posture stays): the next sample starts the
+  /// clock at the identity.
+  void restart();
 
   /// R: the current eye frame -> the model's eye frame (identity with the scheme off or before two samples).
   Eigen::Matrix3d rotation() const;

@@ -142,6 +142,16 @@ void ReachController::clear_target() {
   state_ = ReachState::kIdle;
 }
 
+void ReachController::restart() {
+  clear_target();
+  fine_target_.reset();
+  fine_phase_ = false;  // what a tick reports until the next target (set_target resets the rest)
+  imu_error_.clear();
+  steps_ = 0;
+  last_ = {};
+  head_.restart();
+}
+
 void ReachController::finish(ReachState state) {
   moving_ = false;
   state_ = state;

@@ -85,6 +85,9 @@ class ReachController {
   void set_target(const Eigen::Vector3d& target_mm, const std::optional<Eigen::Vector3d>& fine_target_mm = {});
   /// Drops the target: idle, holding.
   void clear_target();
+  /// As a new controller with these options: no target, and the gyro samples so far forgotten (HeadCompensator::
+  /// restart), so that the head's rotation is integrated from the next sample on.
+  void restart();
 
   /// Takes a head gyro sample (the mean rate [rad/s, gyro frame] since the previous sample, reported at utime
   /// [us]) with the neck joints' measured angles [deg] then (see HeadCompensator). A non-finite sample, a neck

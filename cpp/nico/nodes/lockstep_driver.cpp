@@ -87,8 +87,9 @@ void LockstepDriver::tick() {
   driver_->tick();
 }
 
-void LockstepDriver::announce_state() {
+void LockstepDriver::announce_state(bool imu) {
   node_->republish_joint_state();
+  if (imu) node_->republish_imu();
   deliver();
 }
 

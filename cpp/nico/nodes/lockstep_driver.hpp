@@ -57,8 +57,8 @@ class LockstepDriver : public drivers::MotorDriver {
   /// tick.
   void deliver();
   /// Publishes the current joint state again, for a node that has just joined the bus (as nico-sim's first
-  /// state is for a driver that connects).
-  void announce_state();
+  /// state is for a driver that connects); with `imu`, the newest gyro sample after it.
+  void announce_state(bool imu = false);
   /// The simulated clock now [us].
   int64_t utime() const { return utime_; }
   runtime::LcmBus& bus() { return *bus_; }

@@ -179,7 +179,12 @@ void ReachNode::on_target(const std::vector<uint8_t>& bytes) {
     const auto msg = runtime::decode_message<nico_lcm::point3_t>(bytes.data(), bytes.size());
     if (!fresh(target_fresh_, msg.utime)) return;
     ++counters_.targets;
-    if (!msg.valid) return;  // not seen: keep reaching for the last one
+    if (!msg.valid && options_.restart_on_unseen_target) {
+      controller_.restart();
+      theta_tilde_.reset();
+      fine_target_.reset();
+    }
+    if (!msg.valid) return;  // not seen: keep reaching for the last one, or (restarted) wait for the next
     const Eigen::Vector3d target = Eigen::Map<const Eigen::Vector3d>(msg.position) * 1000.0;
     const auto& current = controller_.target();
     if (current && target.allFinite() && (target - *current).norm() < options_.retarget_mm) return;

@@ -45,6 +45,11 @@ struct ReachNodeOptions {
   /// Lock-step: tick once per NICO_TICK at its utime (a simulation's clock, or a log played back), and judge
   /// freshness against the newest time heard of (ticks and messages), not `clock`.
   bool lockstep = false;
+  /// An unseen target (NICO_TARGET with valid false) starts over as a new controller would (ReachController::
+  /// restart: the reach under way dropped, the gyro samples so far forgotten), instead of reaching on for the last
+  /// one: a robot that sends one when it begins to look for its next target gets each reach's head rotation from
+  /// the gyro samples of that reach alone.
+  bool restart_on_unseen_target = false;
 };
 
 /// What the node has received and done, by outcome.

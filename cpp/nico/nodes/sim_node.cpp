@@ -203,12 +203,18 @@ void SimNode::publish_state(int64_t utime) {
     imu.angular_velocity[i] = sample.angular_velocity[i] * options_.speed;
     imu.linear_acceleration[i] = 0.0;
   }
-  publish(bus_, runtime::kImuChannel, imu);
+  last_imu_ = runtime::encode_message(imu);
+  bus_.publish(runtime::kImuChannel, last_imu_.data(), last_imu_.size());
 }
 
 void SimNode::republish_joint_state() {
   if (last_state_.empty()) throw std::logic_error("sim node: no joint state published yet");
   bus_.publish(runtime::kJointStateChannel, last_state_.data(), last_state_.size());
+}
+
+void SimNode::republish_imu() {
+  if (last_imu_.empty()) throw std::logic_error("sim node: no gyro sample published yet");
+  bus_.publish(runtime::kImuChannel, last_imu_.data(), last_imu_.size());
 }
 
 void SimNode::publish_motor_info(int64_t utime) {

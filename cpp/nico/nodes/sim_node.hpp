@@ -58,6 +58,8 @@ class SimNode {
   void publish_state(int64_t utime);
   /// Publishes the last NICO_JOINT_STATE again, unchanged (for a node that has just joined the bus).
   void republish_joint_state();
+  /// Publishes the last NICO_IMU again, unchanged (the gyro sample a node that has just joined integrates from).
+  void republish_imu();
   void publish_motor_info(int64_t utime);
   /// From now on joint_state_t carries calibrated positions and joint_command_t is obeyed.
   void set_calibration(const drivers::CalibratedJoints& joints);
@@ -84,6 +86,7 @@ class SimNode {
   std::optional<drivers::CalibratedJoints> calibration_;
   std::vector<int64_t> previous_counts_;
   std::vector<uint8_t> last_state_;  // the last NICO_JOINT_STATE published, encoded
+  std::vector<uint8_t> last_imu_;    // the last NICO_IMU published, encoded
   std::vector<TickHook> hooks_;
   SimNodeCounters counters_;
   std::string last_error_;

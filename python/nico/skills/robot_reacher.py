@@ -9,10 +9,12 @@ settings). Neck-gyro compensation (§5.1) is on: after the head turned (``reach(
 the target and the seen hand, perceived in the turned eyes, are rotated into the frame the model learned by
 the gyro's integral over the turn (the C++ HeadCompensator). Scored by the true hand, shoulder and target.
 
-On a lock-step robot (nico.robot.transport) the controller runs inside nico-reach's node on the robot's bus:
-the node takes the joint state and the gyro from the simulator node, the seen hand from NICO_HAND, and
-publishes the joint commands the simulator node obeys. The target, with its two sightings, is given to the
-controller directly (point3_t carries one).
+On a lock-step robot (nico.robot.transport) the controller runs inside nico-reach's node on the robot's bus,
+driven by messages alone, as ``nico-reach --lockstep`` would be (so that a recording of the bus replays, see
+reach_args): the node joins as the robot begins to look for the target, after an unseen NICO_TARGET that
+starts it over, and takes the joint state and the gyro from the simulator node from then on; then the target
+on NICO_TARGET (its fine sighting on NICO_TARGET_FINE), the seen hand on NICO_HAND and a NICO_TICK per tick.
+It publishes the joint commands the simulator node obeys.
 """
 
 from __future__ import annotations
@@ -135,7 +137,7 @@ class RobotReacher:
 
     def _controller(self) -> control.ReachController:
         """One reach's controller: §4.3's blind coarse phase, then the fine phase with the hand seen
-        (presets.feedback_phase at the fine step size), with the gyro's samples so far."""
+        (presets.feedback_phase at the fine step size)."""
         c = self.config
         head = control.HeadCompensationOptions(
             scheme=c.head_compensation, eye_in_imu=self.eye_in_imu, neck_reference_deg=self.neck_reference_deg
@@ -158,18 +160,23 @@ class RobotReacher:
             max_steps=c.max_ticks,
             redistribute_at_limits=True,
         )
-        self.gyro.feed(controller)
         return controller
 
     def _see_target(
-        self, target_world_m: np.ndarray, neck_turn_deg: Mapping[str, float] | None = None
+        self,
+        target_world_m: np.ndarray,
+        neck_turn_deg: Mapping[str, float] | None = None,
+        controller: control.ReachController | None = None,
     ) -> tuple[np.ndarray, np.ndarray] | None:
         """Puts the target ball there and, with the arm hanging out of view and the head turned by
         ``neck_turn_deg`` from the reference posture (neck joint -> deg), looks at it at the coarse and at
         the fine resolution (the coarse sighting where the fine images miss it); then the arm goes to the
-        mid-range posture, where every movement starts (§4.3). None if the coarse cameras miss the ball."""
+        mid-range posture, where every movement starts (§4.3). None if the coarse cameras miss the ball.
+        On a lock-step robot ``controller``'s node joins the bus as the look begins, to hear its gyro."""
         self.robot.sim.scene.set_position("target", np.asarray(target_world_m, float))
         self.gyro.restart()
+        if controller is not None:
+            self._begin(controller, looking=True)
         if neck_turn_deg:
             self._turn_head(neck_turn_deg)
         self._move_to(np.asarray(self.body.arm_rest))
@@ -187,13 +194,42 @@ class RobotReacher:
             self.robot.tick()
         return eye_from_world(self.robot.sim.world, self.body.left_camera), self.robot.sim.truth
 
-    def _begin(self, controller: control.ReachController) -> None:
-        """On a lock-step robot, nico-reach's node runs ``controller`` on its bus until _end()."""
-        if self.lockstep is not None:
-            self._node = nodes.ReachNode(
-                controller, self.lockstep, self.body.arm_joints, self.gyro.neck_joints
-            )
-            self.lockstep.announce_state()
+    def _begin(self, controller: control.ReachController, looking: bool = False) -> None:
+        """On a lock-step robot, nico-reach's node runs ``controller`` on its bus until _end(). ``looking``:
+        the look for a reach's target begins, after an unseen target that starts nico-reach over (as this
+        new controller is), and the node integrates the head's rotation from the gyro's newest sample on."""
+        if self.lockstep is None:
+            return
+        self._node = nodes.ReachNode(
+            controller,
+            self.lockstep,
+            self.body.arm_joints,
+            self.gyro.neck_joints,
+            lockstep=True,
+            restart_on_unseen_target=True,
+        )
+        if looking:
+            self._publish_point(runtime.TARGET_CHANNEL, None)
+        self.lockstep.announce_state(imu=looking)
+
+    def _set_target(self, controller: control.ReachController, seen: tuple[np.ndarray, ...]) -> None:
+        """The target as seen (coarse, and fine when given): on a lock-step robot on NICO_TARGET_FINE and
+        NICO_TARGET with one utime, which nico-reach pairs; else straight to ``controller``."""
+        if self._node is None:
+            controller.set_target(*seen)
+            return
+        if len(seen) > 1:
+            self._publish_point(runtime.TARGET_FINE_CHANNEL, seen[1])
+        self._publish_point(runtime.TARGET_CHANNEL, seen[0])
+        self.lockstep.deliver()
+
+    def _publish_point(self, channel: str, position_mm: np.ndarray | None) -> None:
+        """A point3_t in the left eye's frame now, on ``channel``; None: not seen."""
+        point = nico_lcm.point3_t()
+        point.utime, point.frame, point.valid = self.lockstep.utime, "left_eye", position_mm is not None
+        if position_mm is not None:
+            point.position = [float(v) / 1000.0 for v in position_mm]
+        self.lockstep.bus.publish(channel, point.encode())
 
     def _end(self) -> None:
         self._node = None  # it leaves the bus
@@ -206,15 +242,15 @@ class RobotReacher:
         return tick
 
     def _node_step(self, hand: np.ndarray | None) -> control.ReachTick:
-        """The seen hand on NICO_HAND, then the reach node's iteration (from its θ~) and its command."""
+        """The seen hand on NICO_HAND, then NICO_TICK: the reach node's iteration (from its θ~) and its
+        command."""
         robot = self.lockstep
         if hand is not None:
-            seen = nico_lcm.point3_t()
-            seen.utime, seen.frame, seen.valid = robot.utime, "left_eye", True
-            seen.position = [float(v) / 1000.0 for v in hand]
-            robot.bus.publish(runtime.HAND_CHANNEL, seen.encode())
+            self._publish_point(runtime.HAND_CHANNEL, hand)
+        tick = nico_lcm.tick_t()
+        tick.utime = robot.utime
+        robot.bus.publish(runtime.TICK_CHANNEL, tick.encode())
         robot.deliver()
-        self._node.tick(robot.utime)
         return self._node.last_tick
 
     def _tick(
@@ -236,21 +272,31 @@ class RobotReacher:
         ``neck_turn_deg``, neck joint -> deg, from the reference posture), move to the mid-range posture
         (where every reach starts, §4.3), reach for it; the head then turns back. Returns what happened,
         with the true final error."""
-        seen = self._see_target(target_world_m, neck_turn_deg)
-        result = {"seen": False} if seen is None else self._reach_seen(seen, target_world_m)
+        controller = self._controller()
+        seen = self._see_target(target_world_m, neck_turn_deg, controller)
+        if seen is None:
+            self._end()
+            result = {"seen": False}
+        else:
+            result = self._reach_seen(controller, seen, target_world_m)
         if neck_turn_deg:
             self._turn_head({})
         return result
 
-    def _reach_seen(self, seen: tuple[np.ndarray, np.ndarray], target_world_m: np.ndarray) -> dict:
+    def _reach_seen(
+        self,
+        controller: control.ReachController,
+        seen: tuple[np.ndarray, np.ndarray],
+        target_world_m: np.ndarray,
+    ) -> dict:
         c = self.config
         ticks, feedback_ticks = 0, 0
         # θ~ integrates the commands (Table 4.1): stepping from the encoders instead, each step is cancelled
         # by the servos' steady-state sag under gravity and the reach creeps to a stop short of the target.
         theta = self.theta_deg()
-        controller = self._controller()
-        controller.set_target(*seen)
-        self._begin(controller)
+        if self._node is None:  # no node heard the gyro's samples since the look began: they come now
+            self.gyro.feed(controller)
+        self._set_target(controller, seen)
         # the hand last seen [mm] and f~ there: while it is hidden, f~ carries it on from there
         sighting, fine = None, False
         while ticks < c.max_ticks:
@@ -294,8 +340,8 @@ class RobotReacher:
             step_size=self.config.coarse_step,
             max_steps=self.config.max_point_ticks,
         )
-        controller.set_target(seen[0])
         self._begin(controller)
+        self._set_target(controller, seen[:1])
         # Blind, θ~ integrates the commands as in Table 4.1: stepping from the encoders instead, the
         # shoulder-only phase's sub-degree steps vanish in the servos' steady-state error under gravity.
         theta = self.theta_deg()

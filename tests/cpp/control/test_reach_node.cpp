@@ -389,9 +389,9 @@ namespace nico::nodes {
 namespace {
 
 /// The joint state with the neck, then the gyro sample of the same time, as nico-sim publishes them: `samples`
-/// 20 ms apart ending now, the neck's n0 moving by a degree each while the head turns at `rate`.
-void turn_head(Rig& r, const Eigen::Vector3d& rate, int samples) {
-  const int64_t start = runtime::now_utime() - 20'000 * samples;
+/// 20 ms apart ending `before_us` ago, the neck's n0 moving by a degree each while the head turns at `rate`.
+void turn_head(Rig& r, const Eigen::Vector3d& rate, int samples, int64_t before_us = 0) {
+  const int64_t start = runtime::now_utime() - before_us - 20'000 * samples;
   for (int k = 0; k <= samples; ++k) {
     const int64_t utime = start + 20'000 * k;
     r.state(Arm::mid(), utime, Eigen::Vector2d(k, 0.0));
@@ -443,6 +443,43 @@ TEST(ReachNode, StaleNanAndEarlyGyroSamplesAreCountedAndIgnored) {
     EXPECT_TRUE(std::isfinite(q) && q >= Arm::limits().lower(j) && q <= Arm::limits().upper(j)) << q;
   }
   EXPECT_NE(r.node.last_error().find("not finite"), std::string::npos) << r.node.last_error();
+}
+
+/// NICO_TARGET with valid false: the target is not seen.
+void unseen_target(Rig& r) {
+  nico_lcm::point3_t p;
+  p.utime = runtime::now_utime();
+  p.frame = "left_eye";
+  p.valid = false;
+  publish(r.bus, runtime::kTargetChannel, p);
+  r.drain();
+}
+
+TEST(ReachNode, AnUnseenTargetLeavesTheReachGoingOrRestartsItAsANewControllerWouldBe) {
+  const Eigen::Vector3d rate(0.0, 0.2, 0.5), goal = Arm().forward(Eigen::Vector4d(40, 30, 10, 60));
+  Rig going;
+  going.state(Arm::mid());
+  going.target(goal);
+  unseen_target(going);
+  EXPECT_EQ(going.controller.state(), control::ReachState::kReaching);
+
+  ReachNodeOptions options = Rig::node_options();
+  options.restart_on_unseen_target = true;
+  Rig r(options), fresh(options);
+  turn_head(r, rate, 10, 250'000);
+  r.target(goal);
+  r.tick();
+  ASSERT_EQ(r.commands.size(), 1u);
+  unseen_target(r);
+  EXPECT_EQ(r.controller.state(), control::ReachState::kIdle);
+  EXPECT_FALSE(r.controller.target());
+  EXPECT_EQ(r.controller.head_rotation(), Eigen::Matrix3d::Identity());
+  r.tick();
+  EXPECT_EQ(r.commands.size(), 1u);
+  EXPECT_EQ(r.statuses.back().state, kHolding);
+  turn_head(r, rate, 10);  // from here on as a controller that never heard the first turn
+  turn_head(fresh, rate, 10);
+  EXPECT_EQ(r.controller.head_rotation(), fresh.controller.head_rotation());
 }
 
 }  // namespace

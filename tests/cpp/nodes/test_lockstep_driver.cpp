@@ -55,6 +55,24 @@ TEST(LockstepDriver, StampsEveryMessageWithTheSimulatedClock) {
   EXPECT_GE(total.at(runtime::kJointStateChannel), 4);
 }
 
+TEST(LockstepDriver, AnnouncesTheJointStateAndOnRequestTheNewestGyroSampleAgainUnchanged) {
+  sim::Simulator s(kScene);
+  nodes::LockstepDriver driver(s, {"memq://", 1'000});
+  driver.tick();
+  std::vector<std::vector<uint8_t>> imus;
+  driver.bus().subscribe(runtime::kImuChannel,
+                         [&](const std::string&, const std::vector<uint8_t>& bytes) { imus.push_back(bytes); });
+  driver.announce_state();
+  EXPECT_TRUE(imus.empty());
+  driver.announce_state(true);
+  driver.tick();
+  ASSERT_EQ(imus.size(), 2u);
+  driver.announce_state(true);
+  ASSERT_EQ(imus.size(), 3u);
+  EXPECT_EQ(imus[2], imus[1]);  // the newest sample, its stamp and all
+  EXPECT_EQ(driver.message_counts().at(runtime::kJointStateChannel), 3 + 3);
+}
+
 TEST(LockstepDriver, RecordsItsTrafficFromPowerOnIntoAnEventLog) {
   const std::string path = testing::TempDir() + "lockstep.lcmlog";
   auto log = std::make_shared<runtime::EventLog>(path);
