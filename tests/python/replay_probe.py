@@ -14,7 +14,8 @@ from lcm_processes import URL, Bus, Node, emit, point
 from nico._core import nodes
 from nico.robot import encoder_calibration as calib
 from nico.robot.handle import Robot
-from nico.tools.replay import recorded_commands, tick_message
+from nico.robot.message_bus import tick_message
+from nico.tools.replay import recorded_commands
 
 TICKS = 30
 

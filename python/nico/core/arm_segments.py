@@ -61,7 +61,6 @@ def image_axis(camera: CameraModel, mask: np.ndarray) -> ImageAxis | None:
     rows, cols = np.nonzero(mask)
     if len(rows) < MIN_PIXELS:
         return None
-    height, width = mask.shape
     edge = int(mask[0].sum() + mask[-1].sum() + mask[1:-1, 0].sum() + mask[1:-1, -1].sum())
     pick = np.linspace(0, len(rows) - 1, min(len(rows), MAX_PIXELS)).astype(int)
     pixels = np.array([camera.undistort_pixel(np.array([cols[k], rows[k]], float)) for k in pick])

@@ -5,6 +5,7 @@ lock-step robot's bus, ``LockstepDriver.bus``) and the ``lcm`` package's ``LCM``
 from __future__ import annotations
 
 import lcm
+import nico_lcm
 
 from nico._core import runtime
 
@@ -19,3 +20,10 @@ def dispatch_pending(bus: Bus) -> None:
     else:
         while bus.handle_timeout(0) > 0:
             pass
+
+
+def tick_message(utime: int) -> bytes:
+    """A ``tick_t`` at ``utime`` [us]: one step of a lock-step node (NICO_TICK)."""
+    msg = nico_lcm.tick_t()
+    msg.utime = utime
+    return msg.encode()

@@ -35,6 +35,7 @@ from nico.core import control, vision
 from nico.core.geometry import rotation_vector
 from nico.core.learning import Rbfn
 from nico.robot.handle import Robot
+from nico.robot.message_bus import tick_message
 from nico.skills.neck_gyro import NeckGyro, eye_in_imu
 from nico.skills.pointing import plan as pointing
 
@@ -247,9 +248,7 @@ class RobotReacher:
         robot = self.lockstep
         if hand is not None:
             self._publish_point(runtime.HAND_CHANNEL, hand)
-        tick = nico_lcm.tick_t()
-        tick.utime = robot.utime
-        robot.bus.publish(runtime.TICK_CHANNEL, tick.encode())
+        robot.bus.publish(runtime.TICK_CHANNEL, tick_message(robot.utime))
         robot.deliver()
         return self._node.last_tick
 

@@ -15,6 +15,8 @@ import lcm
 import nico_lcm
 import numpy as np
 
+from nico.robot.message_bus import tick_message
+
 #: What nico-reach hears, not what it says.
 INPUTS = "^NICO_(JOINT_STATE|IMU|TARGET|TARGET_FINE|HAND|TICK)$"
 PLAYER = "/usr/bin/lcm-logplayer"  # Debian's (liblcm-bin); the lcm wheel installs one of its own
@@ -31,12 +33,6 @@ def recorded_commands(log: Path) -> list[list[float]]:
         for e in lcm.EventLog(str(log), "r")
         if e.channel == "NICO_JOINT_COMMAND"
     ]
-
-
-def tick_message(utime: int) -> bytes:
-    msg = nico_lcm.tick_t()
-    msg.utime = utime
-    return msg.encode()
 
 
 def _handshake(bus: lcm.LCM, statuses: list, reach: subprocess.Popen, seconds: float = 10.0) -> None:

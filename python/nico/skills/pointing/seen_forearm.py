@@ -30,8 +30,8 @@ class SeenForearm:
         self.hand = vision.ball_pipeline(rig)
 
     def _ideal_pixels(self, point_mm: np.ndarray) -> tuple[np.ndarray | None, np.ndarray | None]:
-        right = np.asarray(self.rig.R) @ point_mm + np.asarray(self.rig.t)
-        return self.rig.left.project_ideal(point_mm), self.rig.right.project_ideal(right)
+        rig = self.rig
+        return rig.left.project_ideal(point_mm), rig.right.project_ideal(rig.to_right(point_mm))
 
     def angles_deg(self, pair: StereoPair, target_mm: np.ndarray) -> tuple[float, float] | None:
         """(left, right): in each image the angle between the lower arm, directed towards the hand, and the
