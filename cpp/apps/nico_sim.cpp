@@ -1,14 +1,17 @@
 /// nico-sim: the simulated robot as a standalone LCM node, in real time at 10 Hz. Publishes
 /// NICO_JOINT_STATE, NICO_IMU and NICO_MOTOR_INFO (and NICO_LOOP_STATS once a second); obeys
 /// NICO_MOTOR_COMMAND (raw counts), NICO_JOINT_COMMAND (once calibrated), NICO_SCENE_COMMAND
-/// and NICO_JOINT_CALIBRATION. Stale and out-of-order commands are rejected and counted; joint
-/// commands beyond the joint ranges are clamped; joints whose joint commands stop are held.
+/// and NICO_JOINT_CALIBRATION. Once calibrated it reports its calibration (NICO_JOINT_CALIBRATION_STATE) once a
+/// second; optionally it publishes stereo pairs (periodically, or on NICO_STEREO_REQUEST) and the true hand.
+/// Stale and out-of-order commands are rejected and counted; joint commands beyond the joint ranges are clamped;
+/// joints whose joint commands stop are held.
 
 #include <csignal>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
 #include <nico_lcm/loop_stats_t.hpp>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -36,7 +39,8 @@ bool parse_vector3(const std::string& text, Eigen::Vector3d& out) {
   return in && c1 == ',' && c2 == ',' && in.peek() == EOF;
 }
 
-void print_json(const nico::runtime::LoopStatistics& s, const nico::nodes::SimNodeCounters& c) {
+void print_json(const nico::runtime::LoopStatistics& s, const nico::nodes::SimNodeCounters& c,
+                const nico::nodes::StereoOnRequest* requests) {
   std::ostringstream out;
   out << std::setprecision(6) << "{\"node\": \"nico-sim\", \"ticks\": " << s.ticks
       << ", \"deadline_misses\": " << s.deadline_misses << ", \"tick_compute_p50_ms\": " << s.compute_p50 * 1e3
@@ -45,7 +49,10 @@ void print_json(const nico::runtime::LoopStatistics& s, const nico::nodes::SimNo
       << ", \"from_future\": " << c.from_future << ", \"invalid\": " << c.invalid
       << ", \"motor_commands\": " << c.motor_commands << ", \"joint_commands\": " << c.joint_commands
       << ", \"scene_commands\": " << c.scene_commands << ", \"calibrations\": " << c.calibrations
-      << ", \"clamped\": " << c.clamped << ", \"watchdog_trips\": " << c.watchdog_trips << "}";
+      << ", \"clamped\": " << c.clamped << ", \"watchdog_trips\": " << c.watchdog_trips
+      << ", \"stereo_requests\": " << (requests ? requests->published() : 0)
+      << ", \"rejected_stereo_requests\": " << (requests ? requests->rejected() : 0)
+      << ", \"render_s\": " << (requests ? requests->render_seconds() : 0.0) << "}";
   std::cout << out.str() << std::endl;
 }
 
@@ -54,7 +61,7 @@ void print_json(const nico::runtime::LoopStatistics& s, const nico::nodes::SimNo
 int main(int argc, char** argv) {
   std::string url, scene = "reach", joints_path, robot_path = nico::apps::default_robot_path();
   double duration = 0.0, speed = 1.0, max_age = 0.5, watchdog = 0.3, stereo_rate = 0.0;
-  bool calibrate = false, quiet = false, json = false;
+  bool calibrate = false, quiet = false, json = false, truth = false, stereo_on_request = false;
   nico::sim::SimOptions options;
   nico::sim::Resolution stereo_resolution{320, 240};
   CLI::App app("The simulated Nico as an LCM node, real time at 10 Hz (simulated 100 ms per tick).", "nico-sim");
@@ -122,6 +129,10 @@ int main(int argc, char** argv) {
          "stereo image size [pixels]: 80x60, 160x120, 320x240 or 640x480")
       ->type_name("WxH")
       ->default_str("320x240");
+  app.add_flag("--stereo-on-request", stereo_on_request,
+               "answer each NICO_STEREO_REQUEST with a pair of the newest state on NICO_STEREO; the clock stands "
+               "still while it renders");
+  app.add_flag("--truth", truth, "publish the true hand each tick (NICO_TRUTH_HAND, world frame), for scoring");
   app.add_flag("--quiet", quiet, "no start and end report");
   nico::apps::add_json(app, json, "counters, timing in ms");
   if (const auto exit_code = nico::apps::parse_command_line(app, argc, argv)) return *exit_code;
@@ -139,6 +150,8 @@ int main(int argc, char** argv) {
     node_options.freshness.max_age_us = static_cast<int64_t>(max_age * 1e6);
     node_options.watchdog_us = static_cast<int64_t>(watchdog * 1e6);
     node_options.speed = speed;
+    node_options.publish_truth = truth;
+    node_options.report_calibration = true;
     nico::nodes::SimNode node(sim, bus, node_options);
     if (calibrate) {
       const auto table =
@@ -148,6 +161,9 @@ int main(int argc, char** argv) {
     }
     if (stereo_rate > 0)  // in simulated time: one pair every round(10 Hz / rate) ticks
       node.add_tick_hook(nico::nodes::StereoPublisher(sim, stereo_rate, stereo_resolution));
+    std::optional<nico::nodes::StereoOnRequest> requests;
+    if (stereo_on_request) requests.emplace(sim, bus, [&node] { return node.state_utime(); });
+    const auto rendering = [&] { return requests ? requests->render_seconds() : 0.0; };
     if (!quiet)
       std::cout << "nico-sim: " << sim.world().joints().size() << " joints, seed " << options.seed << ", on '"
                 << bus.url() << "' at " << 10.0 * speed << " Hz" << (node.calibrated() ? ", calibrated" : "")
@@ -159,8 +175,11 @@ int main(int argc, char** argv) {
     };
     node.publish_motor_info(nico::runtime::now_utime());
     while (!g_stop && (duration <= 0 || elapsed() < duration)) {
-      for (double left = executor.seconds_until_next(); left > 0 && !g_stop; left = executor.seconds_until_next())
+      for (double left = executor.seconds_until_next(); left > 0 && !g_stop; left = executor.seconds_until_next()) {
+        const double rendered = rendering();
         bus.handle(std::max(1, static_cast<int>(left * 1000.0)));
+        executor.postpone(rendering() - rendered);  // the world stands still while its cameras render
+      }
       if (g_stop) break;
       executor.begin_tick();
       node.tick(nico::runtime::now_utime());
@@ -183,7 +202,7 @@ int main(int argc, char** argv) {
                 << c.out_of_order << ", from the future " << c.from_future << ", invalid " << c.invalid << "; clamped "
                 << c.clamped << ", watchdog trips " << c.watchdog_trips
                 << (node.last_error().empty() ? "" : " (last: " + node.last_error() + ")") << std::endl;
-    if (json) print_json(s, c);
+    if (json) print_json(s, c, requests ? &*requests : nullptr);
   } catch (const std::exception& e) {
     std::cerr << "nico-sim: " << e.what() << "\n";
     return 1;

@@ -4,6 +4,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
+#include "nico/runtime/calibration_message.hpp"
 #include "nico/runtime/channels.hpp"
 #include "nico/runtime/clock.hpp"
 #include "nico/runtime/fixed_rate_executor.hpp"
@@ -37,6 +38,17 @@ void bind_loop_and_drivers(py::module_& m) {
   m.attr("TICK_CHANNEL") = kTickChannel;
   m.attr("HAND_CHANNEL") = kHandChannel;
   m.attr("REACH_STATUS_CHANNEL") = kReachStatusChannel;
+  m.attr("STEREO_REQUEST_CHANNEL") = kStereoRequestChannel;
+  m.attr("JOINT_CALIBRATION_STATE_CHANNEL") = kJointCalibrationStateChannel;
+  m.attr("TRUTH_HAND_CHANNEL") = kTruthHandChannel;
+  m.def(
+      "calibration_from_message",
+      [](const py::bytes& bytes) {
+        const std::string data = bytes;
+        return from_message(decode_message<nico_lcm::joint_calibration_t>(data.data(), data.size()));
+      },
+      py::arg("data"),
+      "The CalibratedJoints an encoded joint_calibration_t holds; DecodeError or ValueError if it is malformed.");
 
   py::class_<FreshnessOptions>(m, "FreshnessOptions")
       .def(py::init<>())

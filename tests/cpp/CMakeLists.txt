@@ -19,6 +19,8 @@ nico_add_gtest(test_sim_node runtime/test_sim_node.cpp)
 target_link_libraries(test_sim_node PRIVATE nico::sim_nodes)
 nico_add_gtest(test_lockstep_driver nodes/test_lockstep_driver.cpp)
 target_link_libraries(test_lockstep_driver PRIVATE nico::sim_nodes)
+nico_add_gtest(test_stereo_on_request nodes/test_stereo_on_request.cpp)
+target_link_libraries(test_stereo_on_request PRIVATE nico::sim_nodes)
 
 nico_add_gtest(test_body body/test_robot_description.cpp)
 target_link_libraries(test_body PRIVATE nico::sim)

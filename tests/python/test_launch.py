@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 from lcm_processes import BIN, URL, in_namespace, needs_namespace, train_arm_model
 from nico.body.kinematics import ArmKinematics
-from nico.tools.launcher import NodeSpec
+from nico.robot.launcher import NodeSpec
 
 NICO = BIN / "nico"
 pytestmark = needs_namespace

@@ -134,7 +134,7 @@ def test_on_the_lock_step_bus_the_reach_nodes_commands_are_what_the_simulator_ob
     _, postures = reaching.visible_targets(
         arm, vision.peripheral_rig_from_model(320, 240), 1, np.random.default_rng(8), border_margin_px=30.0
     )
-    bus = reacher.lockstep
+    bus = reacher.link.driver
     assert bus is not None and reacher.robot.transport == "lcm-lockstep"
     before, obeyed = dict(bus.message_counts), bus.sim_node_counters.joint_commands
     result = reacher.reach(target_positions(arm, postures)[0])

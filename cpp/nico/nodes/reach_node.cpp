@@ -327,6 +327,7 @@ void ReachNode::publish_status(int64_t utime) {
   status.step_size = controller_.options().itga.step_size / 1000.0;
   status.condition_number = last_.condition_number;
   status.visual_feedback = last_.visual_feedback;
+  status.fine_phase = last_.fine_phase;
   publish(bus_, runtime::kReachStatusChannel, status);
 }
 

@@ -9,6 +9,7 @@
 #include <nico_lcm/joint_state_t.hpp>
 #include <nico_lcm/motor_command_t.hpp>
 #include <nico_lcm/motor_info_t.hpp>
+#include <nico_lcm/point3_t.hpp>
 #include <nico_lcm/scene_command_t.hpp>
 #include <stdexcept>
 
@@ -163,12 +164,31 @@ void SimNode::tick(int64_t utime) {
   watchdog(utime);
   sim_.tick();
   publish_state(utime);
-  if (options_.info_every_ticks > 0 && ticks_ % options_.info_every_ticks == 0) publish_motor_info(utime);
+  if (options_.publish_truth) publish_truth(utime);
+  if (options_.info_every_ticks > 0 && ticks_ % options_.info_every_ticks == 0) {
+    publish_motor_info(utime);
+    if (options_.report_calibration && calibration_)
+      publish(bus_, runtime::kJointCalibrationStateChannel, runtime::to_message(*calibration_, utime));
+  }
   ++ticks_;
   for (auto& hook : hooks_) hook(sim_, bus_, utime);
 }
 
+void SimNode::publish_truth(int64_t utime) {
+  nico_lcm::point3_t hand;
+  hand.utime = utime;
+  hand.frame = "world";
+  hand.valid = true;
+  const Eigen::Vector3d position = sim_.truth().hand();
+  for (int i = 0; i < 3; ++i) {
+    hand.position[i] = position(i);
+    hand.sigma[i] = 0.0;
+  }
+  publish(bus_, runtime::kTruthHandChannel, hand);
+}
+
 void SimNode::publish_state(int64_t utime) {
+  state_utime_ = utime;
   auto& motors = sim_.motors();
   const int n = motors.num_joints();
   nico_lcm::joint_state_t state;

@@ -28,6 +28,11 @@ struct SimNodeOptions {
   /// gyro) are published per second of utime, so that a node integrating them over utimes gets the simulated angles.
   double speed = 1.0;
   runtime::UtimeSource clock = runtime::now_utime;  ///< what incoming messages' freshness is judged against
+  /// Each tick also publish the true hand (NICO_TRUTH_HAND, world frame), for scoring a run from another process.
+  bool publish_truth = false;
+  /// Once calibrated, publish the calibration with the motor info (NICO_JOINT_CALIBRATION_STATE), so that a client
+  /// that connects later works in the robot's calibration.
+  bool report_calibration = false;
 };
 
 /// What the node has received, by outcome.
@@ -64,6 +69,8 @@ class SimNode {
   /// From now on joint_state_t carries calibrated positions and joint_command_t is obeyed.
   void set_calibration(const drivers::CalibratedJoints& joints);
   bool calibrated() const { return calibration_.has_value(); }
+  /// The utime of the newest state published [us] (0 before the first).
+  int64_t state_utime() const { return state_utime_; }
   void add_tick_hook(TickHook hook) { hooks_.push_back(std::move(hook)); }
 
   const SimNodeCounters& counters() const { return counters_; }
@@ -77,6 +84,7 @@ class SimNode {
   void on_calibration(const std::vector<uint8_t>& bytes);
   void reject(const std::string& why);
   void watchdog(int64_t utime);
+  void publish_truth(int64_t utime);
 
   sim::Simulator& sim_;
   runtime::LcmBus& bus_;
@@ -91,6 +99,7 @@ class SimNode {
   SimNodeCounters counters_;
   std::string last_error_;
   int64_t ticks_ = 0;
+  int64_t state_utime_ = 0;
 };
 
 }  // namespace nico::nodes

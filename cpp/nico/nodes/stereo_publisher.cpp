@@ -1,7 +1,9 @@
 #include "nico/nodes/stereo_publisher.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <nico_lcm/stereo_image_t.hpp>
+#include <nico_lcm/stereo_request_t.hpp>
 #include <stdexcept>
 
 #include "nico/runtime/channels.hpp"
@@ -23,6 +25,23 @@ void fill_image(nico_lcm::image_t& image, sim::CameraRenderer& renderer, const s
   image.data.resize(image.num_data);
   renderer.render(camera, resolution, image.data.data());
 }
+
+void publish_pair(sim::Simulator& sim, sim::CameraRenderer& renderer, runtime::LcmBus& bus, sim::Resolution resolution,
+                  int64_t utime) {
+  nico_lcm::stereo_image_t pair;
+  pair.utime = utime;
+  fill_image(pair.left, renderer, sim.robot().left_camera, resolution, utime);
+  fill_image(pair.right, renderer, sim.robot().right_camera, resolution, utime);
+  const auto bytes = runtime::encode_message(pair);
+  bus.publish(runtime::kStereoChannel, bytes.data(), bytes.size());
+}
+
+bool supported(sim::Resolution resolution) {
+  for (const auto& r : sim::supported_resolutions())
+    if (r == resolution) return true;
+  return false;
+}
+
 }  // namespace
 
 sim::Resolution parse_resolution(const std::string& text) {
@@ -32,8 +51,7 @@ sim::Resolution parse_resolution(const std::string& text) {
     if (x != std::string::npos) resolution = {std::stoi(text.substr(0, x)), std::stoi(text.substr(x + 1))};
   } catch (const std::exception&) {
   }
-  for (const auto& supported : sim::supported_resolutions())
-    if (supported == resolution) return resolution;
+  if (supported(resolution)) return resolution;
   std::string names;
   for (const auto& r : sim::supported_resolutions())
     names += " " + std::to_string(r.width) + "x" + std::to_string(r.height);
@@ -50,13 +68,33 @@ StereoPublisher::StereoPublisher(sim::Simulator& sim, double rate_hz, sim::Resol
 
 void StereoPublisher::operator()(sim::Simulator& sim, runtime::LcmBus& bus, int64_t utime) {
   if (ticks_++ % every_ticks_ != 0) return;
-  nico_lcm::stereo_image_t pair;
-  pair.utime = utime;
-  fill_image(pair.left, *renderer_, sim.robot().left_camera, resolution_, utime);
-  fill_image(pair.right, *renderer_, sim.robot().right_camera, resolution_, utime);
-  const auto bytes = runtime::encode_message(pair);
-  bus.publish(runtime::kStereoChannel, bytes.data(), bytes.size());
+  publish_pair(sim, *renderer_, bus, resolution_, utime);
   ++published_;
+}
+
+StereoOnRequest::StereoOnRequest(sim::Simulator& sim, runtime::LcmBus& bus, std::function<int64_t()> state_utime)
+    : sim_(sim), bus_(bus), state_utime_(std::move(state_utime)), renderer_(sim.world()) {
+  subscription_ = bus_.subscribe(runtime::kStereoRequestChannel,
+                                 [this](const std::string&, const std::vector<uint8_t>& b) { on_request(b); });
+}
+
+StereoOnRequest::~StereoOnRequest() { bus_.unsubscribe(subscription_); }
+
+void StereoOnRequest::on_request(const std::vector<uint8_t>& bytes) {
+  try {
+    const auto msg = runtime::decode_message<nico_lcm::stereo_request_t>(bytes.data(), bytes.size());
+    const sim::Resolution resolution{msg.width, msg.height};
+    if (!supported(resolution))
+      throw std::invalid_argument("unsupported image size " + std::to_string(msg.width) + "x" +
+                                  std::to_string(msg.height));
+    const auto start = std::chrono::steady_clock::now();
+    publish_pair(sim_, renderer_, bus_, resolution, state_utime_());
+    render_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ++published_;
+  } catch (const std::exception& e) {
+    ++rejected_;
+    last_error_ = e.what();
+  }
 }
 
 }  // namespace nico::nodes

@@ -1,9 +1,12 @@
 #pragma once
 /// nico-sim's stereo camera stream: renders the two peripheral cameras (with their lens distortion)
-/// every few ticks and publishes the pair as stereo_image_t on NICO_STEREO.
+/// every few ticks, or when asked, and publishes the pair as stereo_image_t on NICO_STEREO.
 
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "nico/runtime/lcm_bus.hpp"
 #include "nico/sim/camera_renderer.hpp"
@@ -29,6 +32,37 @@ class StereoPublisher {
   int every_ticks_;
   int64_t ticks_ = 0;
   int64_t published_ = 0;
+};
+
+/// nico-sim's pairs on request: each stereo_request_t on NICO_STEREO_REQUEST is answered at once with a pair of
+/// the simulator's newest state at the size asked for, on NICO_STEREO, stamped `state_utime()`. A request of an
+/// unsupported size, or a malformed one, is rejected and counted.
+class StereoOnRequest {
+ public:
+  /// Subscribes on `bus` until destroyed; `sim` and `bus` must outlive it. Renders on the thread that handles
+  /// `bus`.
+  StereoOnRequest(sim::Simulator& sim, runtime::LcmBus& bus, std::function<int64_t()> state_utime);
+  ~StereoOnRequest();
+  StereoOnRequest(const StereoOnRequest&) = delete;
+  StereoOnRequest& operator=(const StereoOnRequest&) = delete;
+
+  int64_t published() const { return published_; }
+  int64_t rejected() const { return rejected_; }
+  const std::string& last_error() const { return last_error_; }
+  /// Wall-clock time spent rendering so far [s] (nico-sim holds its clock for it).
+  double render_seconds() const { return render_seconds_; }
+
+ private:
+  void on_request(const std::vector<uint8_t>& bytes);
+
+  sim::Simulator& sim_;
+  runtime::LcmBus& bus_;
+  std::function<int64_t()> state_utime_;
+  sim::CameraRenderer renderer_;
+  int subscription_ = -1;
+  int64_t published_ = 0, rejected_ = 0;
+  double render_seconds_ = 0.0;
+  std::string last_error_;
 };
 
 }  // namespace nico::nodes

@@ -74,6 +74,10 @@ void FixedRateExecutor::end_tick() {
   }
 }
 
+void FixedRateExecutor::postpone(double seconds) {
+  if (seconds > 0) next_ += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+}
+
 void FixedRateExecutor::run(const std::function<bool()>& work, double duration, const volatile bool* stop) {
   start_if_needed();
   const auto until =

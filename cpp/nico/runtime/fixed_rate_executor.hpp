@@ -38,6 +38,8 @@ class FixedRateExecutor {
   /// Marks the end of the tick's work; schedules the next tick. After an overrun of more than
   /// a period the schedule skips the missed slots rather than bursting to catch up.
   void end_tick();
+  /// Moves the schedule `seconds` later: time the loop's clock stood still (e.g. a simulator while it rendered).
+  void postpone(double seconds);
   /// wait_next(), begin_tick(), work(), end_tick() until work returns false, `duration` [s]
   /// passes (<= 0: no limit), or *stop becomes true.
   void run(const std::function<bool()>& work, double duration = 0.0, const volatile bool* stop = nullptr);

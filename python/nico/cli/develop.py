@@ -15,6 +15,7 @@ from nico.experiments.run_folder import RunFolder
 from nico.robot.transport import TRANSPORTS
 
 DEFAULTS = DevelopConfig()
+PROCESSES = "processes"
 
 
 @dataclasses.dataclass
@@ -40,8 +41,10 @@ class DevelopRun:
     transport: str = option(
         TRANSPORTS[0],
         "How the simulated robot is commanded: lcm-lockstep (nico-sim's node and the LCM motor driver on an "
-        "in-process bus, every command and reading as nico_lcm messages) or direct (into the simulator's "
-        "driver; the same numbers, to measure what the bus costs).",
+        "in-process bus, every command and reading as nico_lcm messages), direct (into the simulator's "
+        "driver; the same numbers, to measure what the bus costs) or processes (the reach stage's reaches on "
+        "the robot by nico-sim and nico-reach as processes over udpm on a real-time clock, their logs in "
+        "reach/nodes/; the other stages lcm-lockstep).",
     )
     lcm_log: str | None = option(
         None,
@@ -69,21 +72,28 @@ def develop(run: DevelopRun, out: str | None, as_json: bool) -> None:
     from nico.core import robot_description
     from nico.experiments import report
     from nico.experiments.develop import Development, StageNotReady, message_counts_since, plan_stages
+    from nico.experiments.reach_processes import NodeDied
     from nico.robot import transport
 
     only = [s.strip() for s in run.stages.split(",") if s.strip()]
     check_ball_method(run.ball_method)
     config = DevelopConfig(
-        seed=run.seed, quick=run.quick, video=run.video, robot=run.robot, ball_method=run.ball_method
+        seed=run.seed,
+        quick=run.quick,
+        video=run.video,
+        robot=run.robot,
+        ball_method=run.ball_method,
+        processes=run.transport == PROCESSES,
     )
     try:
         stages = plan_stages(run.from_stage, only, robot_description.load(run.robot))
     except (ValueError, robot_description.DescriptionError) as error:
         raise typer.BadParameter(str(error)) from None
+    in_process = TRANSPORTS[0] if run.transport == PROCESSES else run.transport
     try:
-        transport.check(run.transport)
+        transport.check(in_process)
     except ValueError as error:
-        raise typer.BadParameter(str(error), param_hint="--transport") from None
+        raise typer.BadParameter(f"{error}, {PROCESSES}", param_hint="--transport") from None
     if run.lcm_log is not None and run.transport != "lcm-lockstep":
         raise typer.BadParameter("--lcm-log records the lcm-lockstep transport's traffic")
     if stages[0] != STAGES[0] and out is None:
@@ -93,12 +103,15 @@ def develop(run: DevelopRun, out: str | None, as_json: bool) -> None:
     folder.write_config(record("develop", run) | {"used": config.effective()})
     start, sent = time.perf_counter(), transport.traffic()
     log = transport.recording(run.lcm_log) if run.lcm_log else contextlib.nullcontext()
-    with console.status("starting") as status, transport.using(run.transport), log:
+    with console.status("starting") as status, transport.using(in_process), log:
         development = Development(config, folder.path, lambda stage, text: status.update(f"{stage}: {text}"))
         try:
             results = development.run(run.from_stage, only)
         except StageNotReady as error:
             raise typer.BadParameter(str(error)) from None
+        except NodeDied as error:
+            console.print(f"nico develop: {error}; finished stages kept in {folder}")
+            raise typer.Exit(1) from None
         except KeyboardInterrupt:
             done = ", ".join(development.results) or "none"
             console.print(f"interrupted; finished stages kept in {folder}: {done}")

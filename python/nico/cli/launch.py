@@ -35,7 +35,7 @@ def launch(run: LaunchRun, out: str | None, as_json: bool) -> None:
     <out>/<name>.log; when a node ends the others are stopped, and one that died (a non-zero exit or a
     signal) ends the launch with exit 1, naming it. Ctrl-C stops every node (SIGINT, then SIGKILL after
     --grace), leaving none behind; exit 130."""
-    from nico.tools.launcher import Launcher, NodeSpec, describe_exit
+    from nico.robot.launcher import Launcher, NodeSpec, describe_exit
 
     try:
         specs = [NodeSpec.parse(text) for text in run.nodes or ()]

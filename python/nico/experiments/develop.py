@@ -19,7 +19,7 @@ from nico.body.kinematics import ArmKinematics
 from nico.core import robot_description, vision
 from nico.core.learning import Rbfn
 from nico.core.robot_description import RobotDescription
-from nico.experiments import attention_figures, robot_reach, videos
+from nico.experiments import attention_figures, reach_processes, robot_reach, videos
 from nico.experiments import reach_tests as reach_experiment
 from nico.experiments.peers import forward_models
 from nico.experiments.run_folder import RunFolder
@@ -57,6 +57,9 @@ class DevelopConfig:
         True  #: short clips of babbling, reaching, pointing and joint attention (experiments.videos)
     )
     robot: str = ""  #: the robot's description (robot.toml); "" = Nico's
+    #: The reach stage's reaches on the robot by nico-sim and nico-reach as processes over LCM, on a real-time
+    #: clock (experiments.reach_processes), on a robot powered on afresh; the other stages run in process.
+    processes: bool = False
 
     def effective(self) -> DevelopConfig:
         if not self.quick:
@@ -283,6 +286,8 @@ class Development:
 
     def _reach_on_robot(self, config: reach_experiment.ReachConfig) -> dict:
         """§4.3 on the simulated robot: motors follow the ReachController, cameras see target and hand."""
+        if self.config.processes:
+            return self._reach_in_processes(config)
         reacher = self._reacher()
         sim_before = self.robot.sim.time
         count = max(3, config.targets // 10)
@@ -292,6 +297,21 @@ class Development:
             lambda k: self.say("reach", f"on the robot: target {k}/{count}"),
         )
         return robot_reach.summary(results, self.robot.sim.time - sim_before)
+
+    def _reach_in_processes(self, config: reach_experiment.ReachConfig) -> dict:
+        """_reach_on_robot's reaches with nico-sim and nico-reach as processes; their logs and reports in
+        reach/nodes/."""
+        count = max(3, config.targets // 10)
+        run = reach_processes.reaches(
+            str(self.folder / "train" / "forward_model.rbfn"),
+            robot_reach.targets(count, config.seed + 4, self.body),
+            self._babble_config(),
+            self._robot_config(),
+            reach_processes.ProcessOptions(logs=self.stage_dir("reach") / "nodes"),
+            lambda k: self.say("reach", f"on the robot, as processes: target {k}/{count}"),
+        )
+        sim_s = run["nodes"]["sim"]["ticks"] * reach_processes.TICK_S
+        return robot_reach.summary(run["results"], sim_s) | {"transport": "processes", "nodes": run["nodes"]}
 
     def _point(self) -> dict:
         self.say("point", "pointing at out-of-reach targets")

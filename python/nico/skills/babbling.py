@@ -353,11 +353,17 @@ def ready_robot(config: BabbleConfig, robot: Robot | None = None) -> Robot:
         raise ValueError("babbling needs a simulated robot (its cameras are rendered)")
     if not robot.calibrated:
         robot.calibrate()
+    to_start_posture(robot, config)
+    return robot
+
+
+def to_start_posture(robot: Robot, config: BabbleConfig) -> None:
+    """Every joint of the calibrated ``robot`` (in process or over LCM) servoed to the config's keyframe
+    posture, and settled."""
     model = sim.World(robot.description.scene(config.scene))
     model.reset_to_keyframe(config.start_keyframe)
     robot.command_positions(dict(zip(model.joint_names, model.joint_positions, strict=True)))
     settle(robot, config)
-    return robot
 
 
 def _gyro_options(ideal: bool) -> sim.GyroOptions:

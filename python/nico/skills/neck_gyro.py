@@ -20,12 +20,13 @@ def eye_in_imu(robot: Robot) -> np.ndarray:
 
 
 class NeckGyro:
-    """Gyro samples (utime [us], rate [rad/s, gyro frame], neck [deg]) since ``restart``."""
+    """Gyro samples (utime [us], rate [rad/s, gyro frame], neck [deg]) since ``restart``, of the robot's
+    in-process simulator. Of a robot over LCM it keeps none: there the reach node hears the gyro
+    (NICO_IMU)."""
 
     def __init__(self, robot: Robot):
-        if robot.sim is None:
-            raise ValueError("NeckGyro reads the simulated head gyro")
         self.robot = robot
+        self.reads_gyro = robot.sim is not None
         self.neck_joints = tuple(robot.description.neck_joints)
         self._index = [robot.driver.joint_index(n) for n in self.neck_joints]
         self.samples: list[tuple[int, np.ndarray, np.ndarray]] = []
@@ -35,10 +36,12 @@ class NeckGyro:
 
     def restart(self) -> None:
         """Forget the samples; the next controller integrates from the newest one on."""
-        self.samples = [self._read()]
+        self.samples = [self._read()] if self.reads_gyro else []
 
-    def sample(self) -> tuple[int, np.ndarray, np.ndarray]:
-        """Reads the sample of the tick just taken and keeps it."""
+    def sample(self) -> tuple[int, np.ndarray, np.ndarray] | None:
+        """Reads the sample of the tick just taken and keeps it (None over LCM)."""
+        if not self.reads_gyro:
+            return None
         self.samples.append(self._read())
         return self.samples[-1]
 

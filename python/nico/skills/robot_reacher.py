@@ -10,11 +10,9 @@ the target and the seen hand, perceived in the turned eyes, are rotated into the
 the gyro's integral over the turn (the C++ HeadCompensator). Scored by the true hand, shoulder and target.
 
 On a lock-step robot (nico.robot.transport) the controller runs inside nico-reach's node on the robot's bus,
-driven by messages alone, as ``nico-reach --lockstep`` would be (so that a recording of the bus replays, see
-reach_args): the node joins as the robot begins to look for the target, after an unseen NICO_TARGET that
-starts it over, and takes the joint state and the gyro from the simulator node from then on; then the target
-on NICO_TARGET (its fine sighting on NICO_TARGET_FINE), the seen hand on NICO_HAND and a NICO_TICK per tick.
-It publishes the joint commands the simulator node obeys.
+driven by messages alone (nico.skills.reach_node_link), as ``nico-reach --lockstep`` would be, so that a
+recording of the bus replays (see reach_args). ``RobotReacher.over_lcm`` reaches the same way with a nico-sim
+and a nico-reach that are processes of their own (nico.experiments.reach_processes starts them).
 """
 
 from __future__ import annotations
@@ -22,22 +20,19 @@ from __future__ import annotations
 import dataclasses
 from collections.abc import Mapping
 
-import nico_lcm
 import numpy as np
 
-from nico._core import nodes, runtime, sim
-from nico.body.kinematics import (
-    ArmKinematics,
-    eye_from_world,
-    to_eye_mm,
-)
+from nico._core import nodes, sim
+from nico.body.kinematics import ArmKinematics
 from nico.core import control, vision
 from nico.core.geometry import rotation_vector
 from nico.core.learning import Rbfn
 from nico.robot.handle import Robot
-from nico.robot.message_bus import tick_message
-from nico.skills.neck_gyro import NeckGyro, eye_in_imu
+from nico.robot.sim_over_lcm import SimOverLcm
+from nico.robot.sim_senses import SimSenses
+from nico.skills.neck_gyro import NeckGyro
 from nico.skills.pointing import plan as pointing
+from nico.skills.reach_node_link import LockstepReachNode, ProcessReachNode
 
 #: Where a seen target ball is put out of every camera's view: under the floor [m, world].
 TARGET_AWAY_M = np.array([0.0, 0.0, -1.0])
@@ -77,24 +72,36 @@ class RobotReachConfig:
 class RobotReacher:
     """Reaches of a calibrated simulated robot, with its cameras rendered for perception. Made at the
     posture the forward model was babbled in (the head there is the gyro's reference); ``config`` may be
-    replaced between reaches."""
+    replaced between reaches. ``senses``: the simulator's cameras, scene and truth (default: the robot's
+    in-process simulator, SimSenses); ``link``: the reach node the controller runs in (default: nico-reach's
+    node on a lock-step robot's bus, none on a direct one). ``over_lcm`` makes one for a nico-sim and a
+    nico-reach in other processes."""
 
-    def __init__(self, robot: Robot, net: Rbfn, config: RobotReachConfig | None = None):
-        if robot.sim is None or not robot.calibrated:
+    def __init__(
+        self,
+        robot: Robot,
+        net: Rbfn,
+        config: RobotReachConfig | None = None,
+        senses: SimSenses | SimOverLcm | None = None,
+        link: LockstepReachNode | ProcessReachNode | None = None,
+    ):
+        if not robot.calibrated or (senses is None and robot.sim is None):
             raise ValueError("RobotReacher needs a calibrated simulated robot")
         self.robot, self.net = robot, net
         self.config = config or RobotReachConfig()
         self.body = robot.description
-        self.renderer = sim.CameraRenderer(robot.sim.world)
-        #: The lock-step bus's robot, whose bus a reach node joins for every reach; None: direct calls.
-        self.lockstep = robot.motors if isinstance(robot.motors, nodes.LockstepDriver) else None
-        self._node: nodes.ReachNode | None = None
+        self.senses = senses or SimSenses(robot)
+        if link is None and isinstance(robot.motors, nodes.LockstepDriver):
+            link = LockstepReachNode(robot.motors, self.body.arm_joints, self.body.neck_joints)
+        #: The reach node the controller runs in, driven by messages; None: direct calls.
+        self.link = link
         self.index = [robot.driver.joint_index(n) for n in self.body.arm_joints]
-        ranges = {j.name: (j.range_min, j.range_max) for j in robot.sim.world.joints}
+        ranges = {j.name: (j.range_min, j.range_max) for j in self.senses.world.joints}
         self.limits = np.degrees([ranges[n] for n in self.body.arm_joints])
         self.shoulder = pointing.shoulder_estimate(net)  # where f~ places the shoulder: pointing's aim
         self.gyro = NeckGyro(robot)
-        self.eye_in_imu = eye_in_imu(robot)
+        # v_gyro = E v_eye: hardware geometry, fixed while the eyes are parallel and still in the head
+        self.eye_in_imu = np.asarray(sim.eye_in_imu(self.senses.world, self.body))
         self.neck_reference_deg = self.gyro.neck_deg()  # the head now (babble posture): the model's frame
         self.pipelines = {
             w: vision.ball_pipeline(
@@ -105,6 +112,12 @@ class RobotReacher:
             for w in (self.config.coarse_width, self.config.fine_width)
         }
 
+    @classmethod
+    def over_lcm(cls, world: SimOverLcm, net: Rbfn, config: RobotReachConfig | None = None) -> RobotReacher:
+        """The reacher of the robot of a nico-sim in another process (``world``), its controller in a
+        ``nico-reach --lockstep`` on the same LCM started with ``reach_args.nico_reach_args`` of it."""
+        return cls(world.robot, net, config, senses=world, link=ProcessReachNode(world))
+
     def _predict(self, theta_deg: np.ndarray) -> np.ndarray:
         return np.asarray(self.net.predict(np.asarray(theta_deg, float)))
 
@@ -112,8 +125,7 @@ class RobotReacher:
         return np.degrees(self.robot.joint_positions()[self.index])
 
     def perceive(self, obj: str, width: int) -> np.ndarray | None:
-        cameras = (self.body.left_camera, self.body.right_camera)
-        left, right = (self.renderer.render(c, width, vision.height_of(width)) for c in cameras)
+        left, right = self.senses.stereo(width)
         o = self.pipelines[width].locate(left, right, obj)
         return np.asarray(o.position_mm) if o.visible else None
 
@@ -173,11 +185,11 @@ class RobotReacher:
         ``neck_turn_deg`` from the reference posture (neck joint -> deg), looks at it at the coarse and at
         the fine resolution (the coarse sighting where the fine images miss it); then the arm goes to the
         mid-range posture, where every movement starts (§4.3). None if the coarse cameras miss the ball.
-        On a lock-step robot ``controller``'s node joins the bus as the look begins, to hear its gyro."""
-        self.robot.sim.scene.set_position("target", np.asarray(target_world_m, float))
+        With a reach node, ``controller``'s node starts as the look begins, to hear its gyro."""
+        self.senses.place("target", np.asarray(target_world_m, float))
         self.gyro.restart()
-        if controller is not None:
-            self._begin(controller, looking=True)
+        if controller is not None and self.link is not None:
+            self.link.begin(controller, looking=True)
         if neck_turn_deg:
             self._turn_head(neck_turn_deg)
         self._move_to(np.asarray(self.body.arm_rest))
@@ -186,78 +198,24 @@ class RobotReacher:
             return None
         fine = self.perceive("target_ball", self.config.fine_width)
         if self.config.remove_seen_target:
-            self.robot.sim.scene.set_position("target", TARGET_AWAY_M)
+            self.senses.place("target", TARGET_AWAY_M)
         self._move_to(np.radians(self.limits.mean(axis=1)))
         return coarse, coarse if fine is None else fine
 
-    def _settled_truth(self):
+    def _settled_hand_m(self) -> np.ndarray:
         for _ in range(5):  # let the servos settle before scoring
             self.robot.tick()
-        return eye_from_world(self.robot.sim.world, self.body.left_camera), self.robot.sim.truth
-
-    def _begin(self, controller: control.ReachController, looking: bool = False) -> None:
-        """On a lock-step robot, nico-reach's node runs ``controller`` on its bus until _end(). ``looking``:
-        the look for a reach's target begins, after an unseen target that starts nico-reach over (as this
-        new controller is), and the node integrates the head's rotation from the gyro's newest sample on."""
-        if self.lockstep is None:
-            return
-        self._node = nodes.ReachNode(
-            controller,
-            self.lockstep,
-            self.body.arm_joints,
-            self.gyro.neck_joints,
-            lockstep=True,
-            restart_on_unseen_target=True,
-        )
-        if looking:
-            self._publish_point(runtime.TARGET_CHANNEL, None)
-        self.lockstep.announce_state(imu=looking)
-
-    def _set_target(self, controller: control.ReachController, seen: tuple[np.ndarray, ...]) -> None:
-        """The target as seen (coarse, and fine when given): on a lock-step robot on NICO_TARGET_FINE and
-        NICO_TARGET with one utime, which nico-reach pairs; else straight to ``controller``."""
-        if self._node is None:
-            controller.set_target(*seen)
-            return
-        if len(seen) > 1:
-            self._publish_point(runtime.TARGET_FINE_CHANNEL, seen[1])
-        self._publish_point(runtime.TARGET_CHANNEL, seen[0])
-        self.lockstep.deliver()
-
-    def _publish_point(self, channel: str, position_mm: np.ndarray | None) -> None:
-        """A point3_t in the left eye's frame now, on ``channel``; None: not seen."""
-        point = nico_lcm.point3_t()
-        point.utime, point.frame, point.valid = self.lockstep.utime, "left_eye", position_mm is not None
-        if position_mm is not None:
-            point.position = [float(v) / 1000.0 for v in position_mm]
-        self.lockstep.bus.publish(channel, point.encode())
-
-    def _end(self) -> None:
-        self._node = None  # it leaves the bus
-
-    def _node_tick(self, hand: np.ndarray | None) -> control.ReachTick:
-        """One tick of the reach node (_node_step), then of the robot: the command reaches the simulator
-        node, whose joint state and gyro sample the reach node takes."""
-        tick = self._node_step(hand)
-        self.robot.tick()
-        return tick
-
-    def _node_step(self, hand: np.ndarray | None) -> control.ReachTick:
-        """The seen hand on NICO_HAND, then NICO_TICK: the reach node's iteration (from its θ~) and its
-        command."""
-        robot = self.lockstep
-        if hand is not None:
-            self._publish_point(runtime.HAND_CHANNEL, hand)
-        robot.bus.publish(runtime.TICK_CHANNEL, tick_message(robot.utime))
-        robot.deliver()
-        return self._node.last_tick
+        return self.senses.hand_m()
 
     def _tick(
         self, controller: control.ReachController, hand: np.ndarray | None, theta: np.ndarray | None = None
     ) -> control.ReachTick:
-        """One control tick from ``theta`` (the encoders' θ unless given), the motors following."""
-        if self._node is not None:
-            return self._node_tick(hand)
+        """One control tick from ``theta`` (the encoders' θ unless given), the motors following: by the reach
+        node's command when there is one (it steps from its own θ~ and takes the gyro itself)."""
+        if self.link is not None:
+            tick = self.link.step(hand)
+            self.robot.tick()
+            return tick
         tick = controller.tick(self.theta_deg() if theta is None else theta, hand)
         if tick.moved:
             command = dict(zip(self.body.arm_joints, np.radians(tick.command), strict=True))
@@ -274,7 +232,8 @@ class RobotReacher:
         controller = self._controller()
         seen = self._see_target(target_world_m, neck_turn_deg, controller)
         if seen is None:
-            self._end()
+            if self.link is not None:
+                self.link.end()
             result = {"seen": False}
         else:
             result = self._reach_seen(controller, seen, target_world_m)
@@ -293,9 +252,11 @@ class RobotReacher:
         # θ~ integrates the commands (Table 4.1): stepping from the encoders instead, each step is cancelled
         # by the servos' steady-state sag under gravity and the reach creeps to a stop short of the target.
         theta = self.theta_deg()
-        if self._node is None:  # no node heard the gyro's samples since the look began: they come now
+        if self.link is None:  # no node heard the gyro's samples since the look began: they come now
             self.gyro.feed(controller)
-        self._set_target(controller, seen)
+            controller.set_target(*seen)
+        else:
+            self.link.set_target(seen)
         # the hand last seen [mm] and f~ there: while it is hidden, f~ carries it on from there
         sighting, fine = None, False
         while ticks < c.max_ticks:
@@ -311,9 +272,10 @@ class RobotReacher:
             ticks += 1
             if tick.state != control.ReachState.REACHING:
                 break
-        self._end()
-        frame, truth = self._settled_truth()
-        error = np.linalg.norm(to_eye_mm(frame, truth.hand()) - to_eye_mm(frame, target_world_m))
+        if self.link is not None:
+            self.link.end()
+        error = 1000.0 * np.linalg.norm(self._settled_hand_m() - target_world_m)
+        rotation = None if isinstance(self.link, ProcessReachNode) else controller.head_rotation
         return {
             "seen": True,
             "error_mm": float(error),
@@ -321,14 +283,20 @@ class RobotReacher:
             "feedback_ticks": feedback_ticks,
             "state": tick.state.name,
             "perceived_distance_mm": float(tick.distance),
-            "head_rotation_deg": float(np.degrees(np.linalg.norm(rotation_vector(controller.head_rotation)))),
+            #: the gyro's rotation the controller applied; None when nico-reach is another process's
+            "head_rotation_deg": None
+            if rotation is None
+            else float(np.degrees(np.linalg.norm(rotation_vector(rotation)))),
         }
 
     def point(self, target_world_m: np.ndarray) -> dict:
         """Point at an out-of-reach target ball, blind: the ReachController in pointing mode with
         pointing.point_at's settings (aimed at the line from the shoulder as f~ places it), one step per
         tick. Returns what happened, with the true angle between
-        the arm line (shoulder -> hand ball) and the shoulder -> target line."""
+        the arm line (shoulder -> hand ball) and the shoulder -> target line. In process only: a nico-reach
+        of another process runs the one controller its options made, a reaching one."""
+        if isinstance(self.link, ProcessReachNode):
+            raise ValueError("pointing runs on an in-process robot; nico-reach in another process reaches")
         seen = self._see_target(target_world_m)
         if seen is None:
             return {"seen": False}
@@ -339,8 +307,11 @@ class RobotReacher:
             step_size=self.config.coarse_step,
             max_steps=self.config.max_point_ticks,
         )
-        self._begin(controller)
-        self._set_target(controller, seen[:1])
+        if self.link is None:
+            controller.set_target(seen[0])
+        else:
+            self.link.begin(controller)
+            self.link.set_target(seen[:1])
         # Blind, θ~ integrates the commands as in Table 4.1: stepping from the encoders instead, the
         # shoulder-only phase's sub-degree steps vanish in the servos' steady-state error under gravity.
         theta = self.theta_deg()
@@ -349,11 +320,10 @@ class RobotReacher:
             if not tick.moved:
                 break
             theta = tick.command
-        self._end()
-        _, truth = self._settled_truth()
-        angle = control.pointing_angle(
-            truth.site_position(self.body.shoulder_site), truth.hand(), target_world_m
-        )
+        if self.link is not None:
+            self.link.end()
+        hand = self._settled_hand_m()
+        angle = control.pointing_angle(self.senses.site_m(self.body.shoulder_site), hand, target_world_m)
         return {"seen": True, "angle_deg": float(angle), "ticks": tick.steps, "state": tick.state.name}
 
 

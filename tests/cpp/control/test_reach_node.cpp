@@ -47,12 +47,13 @@ void publish(runtime::LcmBus& bus, const std::string& channel, const Message& ms
 struct Rig {
   Arm arm;
   runtime::LcmBus bus{"memq://"};
-  control::ReachController controller{arm.f(), arm.J(), 4, options()};
+  control::ReachController controller;
   ReachNode node;
   std::vector<nico_lcm::joint_command_t> commands;
   std::vector<nico_lcm::reach_status_t> statuses;
 
-  explicit Rig(const ReachNodeOptions& o = node_options()) : node(controller, bus, o) {
+  explicit Rig(const ReachNodeOptions& o = node_options(), const control::ReachControllerOptions& c = options())
+      : controller(arm.f(), arm.J(), 4, c), node(controller, bus, o) {
     bus.subscribe(runtime::kJointCommandChannel, [this](const std::string&, const std::vector<uint8_t>& b) {
       commands.push_back(runtime::decode_message<nico_lcm::joint_command_t>(b.data(), b.size()));
     });
@@ -160,6 +161,23 @@ TEST(ReachNode, CommandsTheControllersStepsUntilConverged) {
   r.tick();  // converged: status, but no more commands
   EXPECT_EQ(static_cast<int>(r.commands.size()), batch.steps);
   EXPECT_EQ(r.statuses.back().state, kArrived);
+}
+
+TEST(ReachNode, ItsStatusTellsWhenTheFinePhaseBegan) {
+  auto options = Rig::options();
+  options.fine = control::FinePhaseOptions{};
+  Rig r(Rig::node_options(), options);
+  r.state(Arm::mid());
+  const Eigen::Vector3d goal = r.arm.forward(Eigen::Vector4d(10, 70, 40, 20));
+  ASSERT_GT((goal - r.arm.forward(Arm::mid())).norm(), 100.0) << "far enough for coarse steps first";
+  r.target(goal);
+  for (int i = 0; i < 100 && r.controller.state() == control::ReachState::kReaching; ++i) {
+    r.tick();
+    if (r.node.last_tick().moved) r.state(r.last_command_deg());  // the tick that begins the fine phase does not
+    EXPECT_EQ(r.statuses.back().fine_phase, r.node.last_tick().fine_phase);
+  }
+  EXPECT_FALSE(r.statuses.front().fine_phase) << "far from the target: coarse steps";
+  EXPECT_TRUE(r.statuses.back().fine_phase);
 }
 
 TEST(ReachNode, LockStepItTicksOnNicoTickByItsClockAlone) {

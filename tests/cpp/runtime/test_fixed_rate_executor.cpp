@@ -36,6 +36,24 @@ TEST(FixedRateExecutor, CountsDeadlineMissesAndSkipsRatherThanBursts) {
   EXPECT_GE(stats.compute_max, 0.035);
 }
 
+TEST(FixedRateExecutor, APostponedScheduleIsNotAMiss) {
+  FixedRateExecutor executor(0.01);
+  int ticks = 0;
+  const auto start = Clock::now();
+  executor.run([&] {
+    if (++ticks == 2) {  // the clock stood still for 35 ms
+      std::this_thread::sleep_for(std::chrono::milliseconds(35));
+      executor.postpone(0.035);
+    }
+    return ticks < 4;
+  });
+  const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  const auto stats = executor.statistics();
+  EXPECT_EQ(stats.deadline_misses, 0);
+  EXPECT_EQ(stats.skipped, 0);
+  EXPECT_GE(elapsed, 3 * 0.01 + 0.035 - 1e-3);
+}
+
 TEST(FixedRateExecutor, StopsAfterItsDurationOrFlag) {
   FixedRateExecutor executor(0.01);
   int ticks = 0;

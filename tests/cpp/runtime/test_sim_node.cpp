@@ -4,13 +4,16 @@
 #include <cmath>
 #include <limits>
 #include <nico_lcm/imu_t.hpp>
+#include <nico_lcm/joint_calibration_t.hpp>
 #include <nico_lcm/joint_command_t.hpp>
 #include <nico_lcm/joint_state_t.hpp>
 #include <nico_lcm/motor_command_t.hpp>
+#include <nico_lcm/point3_t.hpp>
 #include <nico_lcm/scene_command_t.hpp>
 
 #include "nico/drivers/calibration.hpp"
 #include "nico/nodes/sim_node.hpp"
+#include "nico/runtime/calibration_message.hpp"
 #include "nico/runtime/channels.hpp"
 #include "nico/runtime/clock.hpp"
 #include "nico/runtime/lcm_motor_driver.hpp"
@@ -210,6 +213,42 @@ TEST(SimNode, TheWatchdogHoldsJointsWhoseCommandsStop) {
   for (int i = 0; i < 10; ++i) node.tick(t1 + 100'000 * i);
   EXPECT_EQ(node.counters().watchdog_trips, 1);
   EXPECT_GT(std::abs(s.motors().read(pan).counts - start), 1500) << "not stopped 300 ms after the joint command";
+}
+
+TEST(SimNode, PublishesTheTrueHandAndReportsItsCalibrationWhenAsked) {
+  sim::Simulator s(kScene);
+  runtime::LcmBus bus("memq://");
+  nodes::SimNodeOptions options;
+  options.publish_truth = options.report_calibration = true;
+  nodes::SimNode node(s, bus, options);
+  std::vector<nico_lcm::point3_t> hands;
+  std::vector<nico_lcm::joint_calibration_t> reports;
+  bus.subscribe(runtime::kTruthHandChannel, [&](const std::string&, const std::vector<uint8_t>& b) {
+    hands.push_back(runtime::decode_message<nico_lcm::point3_t>(b.data(), b.size()));
+  });
+  bus.subscribe(runtime::kJointCalibrationStateChannel, [&](const std::string&, const std::vector<uint8_t>& b) {
+    reports.push_back(runtime::decode_message<nico_lcm::joint_calibration_t>(b.data(), b.size()));
+  });
+  const auto drain = [&] {
+    while (bus.handle(0)) {
+    }
+  };
+  node.tick(1'000'000);
+  drain();
+  EXPECT_TRUE(reports.empty()) << "nothing to report before calibration";
+  const auto table = drivers::JointTable::load_csv(kJoints);
+  const auto joints = drivers::calibrate(s.motors(), table, nico_plan(table)).joints;
+  node.set_calibration(joints);
+  for (int i = 1; i <= 10; ++i) node.tick(1'000'000 + 100'000 * i);
+  drain();
+  ASSERT_EQ(hands.size(), 11u);
+  EXPECT_EQ(hands.back().utime, node.state_utime());
+  EXPECT_EQ(hands.back().frame, "world");
+  EXPECT_LT((Eigen::Map<const Eigen::Vector3d>(hands.back().position) - s.truth().hand()).norm(), 1e-12);
+  ASSERT_EQ(reports.size(), 1u) << "once a second, with the motor info";
+  const auto reported = runtime::from_message(reports.back());
+  for (const auto& name : joints.names()) EXPECT_EQ(reported.counts(name, 0.1), joints.counts(name, 0.1)) << name;
+  EXPECT_EQ(node.counters().calibrations, 0) << "its own report is not a calibration it obeys";
 }
 
 TEST(LcmMotorDriver, NoRobotIsAClearTimeout) {

@@ -50,30 +50,46 @@ class Launcher:
         names = [n.name for n in nodes]
         if len(set(names)) != len(names):
             raise ValueError(f"node names must differ: {', '.join(names)}")
-        self.nodes, self.logs, self.grace_s = nodes, logs, grace_s
+        self.nodes, self.logs, self.grace_s = list(nodes), logs, grace_s
         self.env = {**os.environ, **(env or {})}
         self.processes: dict[str, subprocess.Popen] = {}
 
     def start(self) -> None:
         """Starts every node; FileNotFoundError (naming the node) if a command is not found, the others
         stopped."""
-        self.logs.mkdir(parents=True, exist_ok=True)
         for node in self.nodes:
-            with open(self.logs / f"{node.name}.log", "w") as log:
-                try:
-                    self.processes[node.name] = subprocess.Popen(
-                        node.command,
-                        stdout=log,
-                        stderr=subprocess.STDOUT,
-                        env=self.env,
-                        start_new_session=True,  # a terminal's Ctrl-C reaches the launcher, which stops them
-                        preexec_fn=_die_with_the_launcher,
-                    )
-                except FileNotFoundError:
-                    self.stop()
-                    raise FileNotFoundError(
-                        f"node '{node.name}': no such command: {node.command[0]}"
-                    ) from None
+            self._start(node)
+
+    def add(self, node: NodeSpec) -> None:
+        """Starts one more node (e.g. one whose options depend on the others), watched with them."""
+        if node.name in self.processes:
+            raise ValueError(f"node names must differ: {node.name}")
+        self.nodes.append(node)
+        self._start(node)
+
+    def _start(self, node: NodeSpec) -> None:
+        self.logs.mkdir(parents=True, exist_ok=True)
+        with open(self.log(node.name), "w") as log:
+            try:
+                self.processes[node.name] = subprocess.Popen(
+                    node.command,
+                    stdout=log,
+                    stderr=subprocess.STDOUT,
+                    env=self.env,
+                    start_new_session=True,  # a terminal's Ctrl-C reaches the launcher, which stops them
+                    preexec_fn=_die_with_the_launcher,
+                )
+            except FileNotFoundError:
+                self.stop()
+                raise FileNotFoundError(f"node '{node.name}': no such command: {node.command[0]}") from None
+
+    def log(self, name: str) -> Path:
+        """Where node ``name``'s output goes."""
+        return self.logs / f"{name}.log"
+
+    def ended(self) -> str | None:
+        """The first node that has ended, else None."""
+        return next((n for n, p in self.processes.items() if p.poll() is not None), None)
 
     def watch(self, duration_s: float = 0.0, poll_s: float = 0.1) -> dict:
         """Until a node ends, ``duration_s`` passes (0: no limit) or SIGINT/SIGTERM; then stops them all.
@@ -87,7 +103,7 @@ class Launcher:
         start, ended = time.monotonic(), None
         try:
             while ended is None and not interrupted:
-                ended = next((n for n, p in self.processes.items() if p.poll() is not None), None)
+                ended = self.ended()
                 if duration_s > 0 and time.monotonic() - start >= duration_s:
                     break
                 time.sleep(poll_s)

@@ -1,0 +1,39 @@
+"""What a skill needs of a simulated world beyond the robot's own motors and encoders, for the in-process
+simulator: its cameras rendered, its scene's bodies moved, and the truth it scores by. ``SimOverLcm``
+(nico.robot.sim_over_lcm) makes the same calls of a nico-sim in another process."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from nico._core import sim
+from nico.core import vision
+from nico.robot.handle import Robot
+
+
+class SimSenses:
+    """The cameras, scene and truth of ``robot``'s in-process simulator."""
+
+    def __init__(self, robot: Robot):
+        if robot.sim is None:
+            raise ValueError("SimSenses needs a simulated robot in this process")
+        self.robot, self.description, self.world = robot, robot.description, robot.sim.world
+        self.renderer = sim.CameraRenderer(robot.sim.world)
+
+    def stereo(self, width: int) -> tuple[np.ndarray, np.ndarray]:
+        """The left and right peripheral images now, ``width`` wide (4:3)."""
+        cameras = (self.description.left_camera, self.description.right_camera)
+        left, right = (self.renderer.render(c, width, vision.height_of(width)) for c in cameras)
+        return left, right
+
+    def place(self, body: str, position_m: np.ndarray) -> None:
+        """Moves the scene's mocap ``body`` to ``position_m`` [m, world]."""
+        self.robot.sim.scene.set_position(body, np.asarray(position_m, float))
+
+    def hand_m(self) -> np.ndarray:
+        """The true hand now [m, world]."""
+        return np.asarray(self.robot.sim.truth.hand())
+
+    def site_m(self, site: str) -> np.ndarray:
+        """A site of the robot's body now [m, world]."""
+        return np.asarray(self.robot.sim.truth.site_position(site))

@@ -1,0 +1,79 @@
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <nico_lcm/stereo_image_t.hpp>
+#include <nico_lcm/stereo_request_t.hpp>
+#include <vector>
+
+#include "nico/nodes/sim_node.hpp"
+#include "nico/nodes/stereo_publisher.hpp"
+#include "nico/runtime/channels.hpp"
+#include "nico/runtime/message_codec.hpp"
+#include "nico/sim/camera_renderer.hpp"
+#include "nico_models.hpp"
+
+using namespace nico;
+using test::kScene;
+
+namespace {
+
+struct Rig {
+  sim::Simulator s{kScene};
+  runtime::LcmBus bus{"memq://"};
+  nodes::SimNode node{s, bus};
+  nodes::StereoOnRequest requests{s, bus, [this] { return node.state_utime(); }};
+  std::vector<nico_lcm::stereo_image_t> pairs;
+
+  Rig() {
+    bus.subscribe(runtime::kStereoChannel, [this](const std::string&, const std::vector<uint8_t>& b) {
+      pairs.push_back(runtime::decode_message<nico_lcm::stereo_image_t>(b.data(), b.size()));
+    });
+  }
+  void request(int width, int height) {
+    nico_lcm::stereo_request_t r;
+    r.utime = node.state_utime();
+    r.width = width;
+    r.height = height;
+    const auto bytes = runtime::encode_message(r);
+    bus.publish(runtime::kStereoRequestChannel, bytes.data(), bytes.size());
+    while (bus.handle(0)) {
+    }
+  }
+};
+
+}  // namespace
+
+TEST(StereoOnRequest, AnswersEachRequestWithAPairOfTheNewestStateAtItsSize) {
+  Rig r;
+  r.node.tick(1'000'000);
+  r.node.tick(1'100'000);
+  r.request(160, 120);
+  ASSERT_EQ(r.pairs.size(), 1u);
+  const auto& pair = r.pairs.back();
+  EXPECT_EQ(pair.utime, 1'100'000);
+  EXPECT_EQ(pair.left.width, 160);
+  EXPECT_EQ(pair.right.height, 120);
+  EXPECT_EQ(pair.left.camera_name, r.s.robot().left_camera);
+  // the pixels a renderer of the same world gives now
+  sim::CameraRenderer renderer(r.s.world());
+  std::vector<uint8_t> right(160 * 120 * 3);
+  renderer.render(r.s.robot().right_camera, {160, 120}, right.data());
+  EXPECT_EQ(pair.right.data, right);
+  EXPECT_EQ(r.requests.published(), 1);
+  EXPECT_GT(r.requests.render_seconds(), 0.0);
+}
+
+TEST(StereoOnRequest, RejectsAnUnsupportedSizeOrAMalformedRequestAndGoesOn) {
+  Rig r;
+  r.node.tick(1'000'000);
+  r.request(123, 45);
+  EXPECT_NE(r.requests.last_error().find("size"), std::string::npos) << r.requests.last_error();
+  const std::vector<uint8_t> junk = {1, 2, 3};
+  r.bus.publish(runtime::kStereoRequestChannel, junk.data(), junk.size());
+  while (r.bus.handle(0)) {
+  }
+  EXPECT_TRUE(r.pairs.empty());
+  EXPECT_EQ(r.requests.rejected(), 2);
+  r.request(80, 60);
+  EXPECT_EQ(r.pairs.size(), 1u);
+}

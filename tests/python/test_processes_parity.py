@@ -1,0 +1,43 @@
+"""The reach stage on the robot gives the same reaches lock-step in one process and with nico-sim and
+nico-reach as processes over real LCM on a real-time clock (private network namespace), target by target; and
+a node that dies ends the run, named, with no process left behind."""
+
+import numpy as np
+import pytest
+from lcm_processes import needs_namespace, run_probe, train_arm_model
+from nico.body.kinematics import ArmKinematics
+
+TARGETS = 20
+#: nico-sim's --speed: twice real time leaves every tick 50 ms for its messages (a 640×480 pair's render
+#: stops the clock)
+SPEED = 2.0
+
+
+@pytest.fixture(scope="module")
+def model_file(tmp_path_factory):
+    return train_arm_model(ArmKinematics(), tmp_path_factory.mktemp("parity") / "arm.rbfn")
+
+
+@needs_namespace
+def test_twenty_reaches_as_processes_land_within_half_a_millimetre_of_the_lock_step_ones(
+    tmp_path, model_file
+):
+    result = run_probe("processes_probe.py", tmp_path, model_file, TARGETS, SPEED, timeout=400)
+    here, there = result["in_process"], result["results"]
+    assert len(here) == len(there) == TARGETS and all(r["seen"] for r in here + there)
+    errors = np.array([[a["error_mm"], b["error_mm"]] for a, b in zip(here, there, strict=True)])
+    assert np.all(np.abs(errors[:, 0] - errors[:, 1]) <= 0.5), errors
+    assert np.median(errors[:, 0]) < 2.0  # real reaches, not two runs failing alike
+    sim, reach = result["nodes"]["sim"], result["nodes"]["reach"]
+    # every command nico-reach sent, nico-sim obeyed; every pair asked for was rendered; nothing rejected
+    assert reach["commands"] == sim["joint_commands"] > 0
+    assert sim["stereo_requests"] > 2 * TARGETS and sim["rejected_stereo_requests"] == 0
+    assert sim["invalid"] == sim["stale"] == reach["stale_messages"] == reach["invalid"] == 0
+    assert result["exit_codes"] == {"sim": 0, "reach": 0} and result["left"] == []
+
+
+@needs_namespace
+def test_a_node_that_dies_ends_the_run_naming_it_and_stops_the_others(tmp_path, model_file):
+    result = run_probe("processes_probe.py", tmp_path, model_file, 3, SPEED, 1, timeout=120)
+    assert result["died"] is not None and "node 'reach' killed by SIGKILL" in result["died"], result
+    assert result["left"] == []
