@@ -132,7 +132,9 @@ int main(int argc, char** argv) {
   app.add_flag("--stereo-on-request", stereo_on_request,
                "answer each NICO_STEREO_REQUEST with a pair of the newest state on NICO_STEREO; the clock stands "
                "still while it renders");
-  app.add_flag("--truth", truth, "publish the true hand each tick (NICO_TRUTH_HAND, world frame), for scoring");
+  app.add_flag(
+      "--truth", truth,
+      "publish the true hand and shoulder each tick (NICO_TRUTH_HAND, NICO_TRUTH_SHOULDER; world frame), for scoring");
   app.add_flag("--quiet", quiet, "no start and end report");
   nico::apps::add_json(app, json, "counters, timing in ms");
   if (const auto exit_code = nico::apps::parse_command_line(app, argc, argv)) return *exit_code;

@@ -41,6 +41,7 @@ void bind_loop_and_drivers(py::module_& m) {
   m.attr("STEREO_REQUEST_CHANNEL") = kStereoRequestChannel;
   m.attr("JOINT_CALIBRATION_STATE_CHANNEL") = kJointCalibrationStateChannel;
   m.attr("TRUTH_HAND_CHANNEL") = kTruthHandChannel;
+  m.attr("TRUTH_SHOULDER_CHANNEL") = kTruthShoulderChannel;
   m.def(
       "calibration_from_message",
       [](const py::bytes& bytes) {

@@ -1,10 +1,10 @@
-"""The reach stage on the robot in process and as processes (in a private network namespace:
+"""The robot's reaches and points in process and as processes (in a private network namespace:
 lcm_processes.run_probe).
 
-`python processes_probe.py TMP_DIR MODEL TARGETS SPEED [KILL_AFTER]` reaches for TARGETS targets
-(robot_reach.targets) on a readied in-process lock-step robot, then with nico-sim (at --speed SPEED) and
-nico-reach as processes (reach_processes.reaches). With KILL_AFTER, nico-reach is killed (SIGKILL) after that
-many reaches, and the run's end is reported instead. Prints one JSON line.
+`python processes_probe.py TMP_DIR MODEL MODE COUNT SPEED` on a readied in-process lock-step robot, then with
+nico-sim (at --speed SPEED) and nico-reach as processes (reach_processes): MODE reach reaches for COUNT
+targets (robot_reach.targets), point points at COUNT out-of-reach ones (point_on_robot), kill reaches with
+nico-reach killed (SIGKILL) after the first reach and reports how the run ended. Prints one JSON line.
 """
 
 import os
@@ -12,11 +12,14 @@ import signal
 import sys
 from pathlib import Path
 
+import numpy as np
 from lcm_processes import emit
 from nico.core.learning import Rbfn
 from nico.experiments import reach_processes, robot_reach
 from nico.skills.babbling import BabbleConfig, ready_robot
-from nico.skills.robot_reacher import RobotReachConfig, RobotReacher
+from nico.skills.robot_reacher import RobotReachConfig, RobotReacher, point_on_robot
+
+BABBLING, CONFIG = BabbleConfig(seed=0), RobotReachConfig()
 
 
 def children(pattern: str) -> list[int]:
@@ -30,30 +33,35 @@ def children(pattern: str) -> list[int]:
     return pids
 
 
-def main(tmp: Path, model: str, count: int, speed: float, kill_after: int | None) -> None:
-    targets = robot_reach.targets(count, 4)
-    babbling, config = BabbleConfig(seed=0), RobotReachConfig()
+def killed(model: str, targets: np.ndarray, options: reach_processes.ProcessOptions) -> dict:
+    def kill_reach(k: int) -> None:
+        if k == 1:
+            for pid in children("nico-reach"):
+                os.kill(pid, signal.SIGKILL)
+
+    try:
+        reach_processes.reaches(model, targets, BABBLING, CONFIG, options, kill_reach)
+    except reach_processes.NodeDied as error:
+        return {"died": str(error), "left": children("nico-")}
+    return {"died": None, "left": children("nico-")}
+
+
+def main(tmp: Path, model: str, mode: str, count: int, speed: float) -> None:
     options = reach_processes.ProcessOptions(logs=tmp / "nodes", speed=speed)
-    if kill_after is not None:
-
-        def kill_reach(k: int) -> None:
-            if k == kill_after:
-                for pid in children("nico-reach"):
-                    os.kill(pid, signal.SIGKILL)
-
-        try:
-            reach_processes.reaches(model, targets, babbling, config, options, kill_reach)
-        except reach_processes.NodeDied as error:
-            emit({"died": str(error), "left": children("nico-")})
-            return
-        emit({"died": None, "left": children("nico-")})
+    targets = robot_reach.targets(count, 4)
+    if mode == "kill":
+        emit(killed(model, targets, options))
         return
-    reacher = RobotReacher(ready_robot(babbling), Rbfn.load(model), config)
-    in_process = robot_reach.reaches(reacher, targets)
-    processes = reach_processes.reaches(model, targets, babbling, config, options)
-    emit({"in_process": in_process, **processes, "left": children("nico-")})
+    reacher = RobotReacher(ready_robot(BABBLING), Rbfn.load(model), CONFIG)
+    if mode == "reach":
+        here = robot_reach.reaches(reacher, targets)
+        there = reach_processes.reaches(model, targets, BABBLING, CONFIG, options)
+    else:
+        rng = (np.random.default_rng(5) for _ in range(2))
+        here = point_on_robot(reacher, count, next(rng))
+        there = reach_processes.points(model, count, next(rng), BABBLING, CONFIG, options)
+    emit({"in_process": here, **there, "left": children("nico-")})
 
 
 if __name__ == "__main__":
-    kill = int(sys.argv[5]) if len(sys.argv) > 5 else None
-    main(Path(sys.argv[1]), sys.argv[2], int(sys.argv[3]), float(sys.argv[4]), kill)
+    main(Path(sys.argv[1]), sys.argv[2], sys.argv[3], int(sys.argv[4]), float(sys.argv[5]))

@@ -1,6 +1,6 @@
 """The reach stage on the robot gives the same reaches lock-step in one process and with nico-sim and
-nico-reach as processes over real LCM on a real-time clock (private network namespace), target by target; and
-a node that dies ends the run, named, with no process left behind."""
+nico-reach as processes over real LCM on a real-time clock (private network namespace), target by target; so
+do the point stage's points; and a node that dies ends the run, named, with no process left behind."""
 
 import numpy as np
 import pytest
@@ -22,7 +22,7 @@ def model_file(tmp_path_factory):
 def test_twenty_reaches_as_processes_land_within_half_a_millimetre_of_the_lock_step_ones(
     tmp_path, model_file
 ):
-    result = run_probe("processes_probe.py", tmp_path, model_file, TARGETS, SPEED, timeout=400)
+    result = run_probe("processes_probe.py", tmp_path, model_file, "reach", TARGETS, SPEED, timeout=400)
     here, there = result["in_process"], result["results"]
     assert len(here) == len(there) == TARGETS and all(r["seen"] for r in here + there)
     errors = np.array([[a["error_mm"], b["error_mm"]] for a, b in zip(here, there, strict=True)])
@@ -37,7 +37,18 @@ def test_twenty_reaches_as_processes_land_within_half_a_millimetre_of_the_lock_s
 
 
 @needs_namespace
+def test_points_as_processes_end_along_the_lock_step_ones(tmp_path, model_file):
+    result = run_probe("processes_probe.py", tmp_path, model_file, "point", 3, SPEED, timeout=300)
+    here, there = result["in_process"], result
+    assert here["targets"] == there["targets"] == 3
+    np.testing.assert_allclose(there["angles_deg"], here["angles_deg"], atol=0.1)
+    assert max(here["angles_deg"]) < 10.0  # pointing, not two runs failing alike
+    assert result["nodes"]["reach"]["commands"] == result["nodes"]["sim"]["joint_commands"] > 0
+    assert result["exit_codes"] == {"sim": 0, "reach": 0} and result["left"] == []
+
+
+@needs_namespace
 def test_a_node_that_dies_ends_the_run_naming_it_and_stops_the_others(tmp_path, model_file):
-    result = run_probe("processes_probe.py", tmp_path, model_file, 3, SPEED, 1, timeout=120)
+    result = run_probe("processes_probe.py", tmp_path, model_file, "kill", 3, SPEED, timeout=120)
     assert result["died"] is not None and "node 'reach' killed by SIGKILL" in result["died"], result
     assert result["left"] == []

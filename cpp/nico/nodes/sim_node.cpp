@@ -175,16 +175,19 @@ void SimNode::tick(int64_t utime) {
 }
 
 void SimNode::publish_truth(int64_t utime) {
-  nico_lcm::point3_t hand;
-  hand.utime = utime;
-  hand.frame = "world";
-  hand.valid = true;
-  const Eigen::Vector3d position = sim_.truth().hand();
-  for (int i = 0; i < 3; ++i) {
-    hand.position[i] = position(i);
-    hand.sigma[i] = 0.0;
-  }
-  publish(bus_, runtime::kTruthHandChannel, hand);
+  const auto point = [&](const std::string& channel, const Eigen::Vector3d& position) {
+    nico_lcm::point3_t p;
+    p.utime = utime;
+    p.frame = "world";
+    p.valid = true;
+    for (int i = 0; i < 3; ++i) {
+      p.position[i] = position(i);
+      p.sigma[i] = 0.0;
+    }
+    publish(bus_, channel, p);
+  };
+  point(runtime::kTruthHandChannel, sim_.truth().hand());
+  point(runtime::kTruthShoulderChannel, sim_.truth().site_position(sim_.robot().shoulder_site));
 }
 
 void SimNode::publish_state(int64_t utime) {

@@ -28,7 +28,8 @@ struct SimNodeOptions {
   /// gyro) are published per second of utime, so that a node integrating them over utimes gets the simulated angles.
   double speed = 1.0;
   runtime::UtimeSource clock = runtime::now_utime;  ///< what incoming messages' freshness is judged against
-  /// Each tick also publish the true hand (NICO_TRUTH_HAND, world frame), for scoring a run from another process.
+  /// Each tick also publish the true hand and shoulder (NICO_TRUTH_HAND, NICO_TRUTH_SHOULDER; world frame), for
+  /// scoring a run from another process.
   bool publish_truth = false;
   /// Once calibrated, publish the calibration with the motor info (NICO_JOINT_CALIBRATION_STATE), so that a client
   /// that connects later works in the robot's calibration.

@@ -16,9 +16,10 @@ inline const std::string kStereoChannel = "NICO_STEREO";                       /
 inline const std::string kStereoRequestChannel = "NICO_STEREO_REQUEST";        ///< stereo_request_t, -> simulator
 /// joint_calibration_t, robot -> all: the calibration the robot works with, for a client that connects
 inline const std::string kJointCalibrationStateChannel = "NICO_JOINT_CALIBRATION_STATE";
-inline const std::string kTruthHandChannel = "NICO_TRUTH_HAND";      ///< point3_t, world: a simulator's true hand
-inline const std::string kLoopStatsChannel = "NICO_LOOP_STATS";      ///< loop_stats_t
-inline const std::string kTargetChannel = "NICO_TARGET";             ///< point3_t, eye frame
+inline const std::string kTruthHandChannel = "NICO_TRUTH_HAND";          ///< point3_t, world: a simulator's true hand
+inline const std::string kTruthShoulderChannel = "NICO_TRUTH_SHOULDER";  ///< point3_t, world: ... and shoulder
+inline const std::string kLoopStatsChannel = "NICO_LOOP_STATS";          ///< loop_stats_t
+inline const std::string kTargetChannel = "NICO_TARGET";                 ///< point3_t, eye frame
 inline const std::string kTargetFineChannel = "NICO_TARGET_FINE";    ///< point3_t: the target at the fine resolution
 inline const std::string kTickChannel = "NICO_TICK";                 ///< tick_t, the lock-step clock
 inline const std::string kHandChannel = "NICO_HAND";                 ///< point3_t, perceived hand, eye frame

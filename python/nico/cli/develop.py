@@ -42,9 +42,9 @@ class DevelopRun:
         TRANSPORTS[0],
         "How the simulated robot is commanded: lcm-lockstep (nico-sim's node and the LCM motor driver on an "
         "in-process bus, every command and reading as nico_lcm messages), direct (into the simulator's "
-        "driver; the same numbers, to measure what the bus costs) or processes (the reach stage's reaches on "
-        "the robot by nico-sim and nico-reach as processes over udpm on a real-time clock, their logs in "
-        "reach/nodes/; the other stages lcm-lockstep).",
+        "driver; the same numbers, to measure what the bus costs) or processes (the reach and point stages' "
+        "movements on the robot by nico-sim and nico-reach as processes over udpm on a real-time clock, "
+        "their logs in <stage>/nodes/; the rest lcm-lockstep).",
     )
     lcm_log: str | None = option(
         None,

@@ -57,8 +57,8 @@ class DevelopConfig:
         True  #: short clips of babbling, reaching, pointing and joint attention (experiments.videos)
     )
     robot: str = ""  #: the robot's description (robot.toml); "" = Nico's
-    #: The reach stage's reaches on the robot by nico-sim and nico-reach as processes over LCM, on a real-time
-    #: clock (experiments.reach_processes), on a robot powered on afresh; the other stages run in process.
+    #: The reach and point stages' movements on the robot by nico-sim and nico-reach as processes over LCM,
+    #: on a real-time clock (experiments.reach_processes), on a robot powered on afresh; the rest in process.
     processes: bool = False
 
     def effective(self) -> DevelopConfig:
@@ -232,10 +232,13 @@ class Development:
         self.model = model
         return reach_experiment.model_metrics(model, dataset)
 
+    def _model_path(self) -> str:
+        return str(self.folder / "train" / "forward_model.rbfn")
+
     def _forward_model(self) -> reaching.ForwardModel:
         if self.model is None:
             metrics = self.results["train"]
-            net = Rbfn.load(str(self.folder / "train" / "forward_model.rbfn"))
+            net = Rbfn.load(self._model_path())
             self.model = reaching.ForwardModel(
                 net=net, margin_mm=metrics["margin_mm"], knee=None, spread=metrics["spread"]
             )
@@ -303,7 +306,7 @@ class Development:
         reach/nodes/."""
         count = max(3, config.targets // 10)
         run = reach_processes.reaches(
-            str(self.folder / "train" / "forward_model.rbfn"),
+            self._model_path(),
             robot_reach.targets(count, config.seed + 4, self.body),
             self._babble_config(),
             self._robot_config(),
@@ -349,9 +352,20 @@ class Development:
 
     def _point_on_robot(self, config: reach_experiment.ReachConfig) -> dict:
         """§5.2 on the simulated robot: the ReachController points lock-step, the motors follow."""
-        reacher = self._reacher()
         count = max(3, config.pointing_targets // 4)
         rng = np.random.default_rng(config.seed + 5)
+        if self.config.processes:
+            run = reach_processes.points(
+                self._model_path(),
+                count,
+                rng,
+                self._babble_config(),
+                self._robot_config(),
+                reach_processes.ProcessOptions(logs=self.stage_dir("point") / "nodes"),
+                lambda k: self.say("point", f"on the robot, as processes: {k}/{count}"),
+            )
+            return run | {"transport": "processes"}
+        reacher = self._reacher()
         return point_on_robot(reacher, count, rng, lambda k: self.say("point", f"on the robot: {k}/{count}"))
 
     def _joint_attention(self) -> dict:
@@ -359,7 +373,7 @@ class Development:
         seeds = [self.config.seed + k for k in range(self.attention_seeds)]
         variants = ["thesis", "eye_cue"] if self.requested.quick else None
         image_poses = 10 if self.requested.quick else 50
-        model = str(self.folder / "train" / "forward_model.rbfn")
+        model = self._model_path()
         result = joint_attention.experiment(seeds, variants, image_poses=image_poses, pointing_model=model)
         attention_figures.delay_figure(
             result["delays"], self.stage_dir("joint_attention") / "social_delay.png"

@@ -9,11 +9,12 @@ period (nico-sim's report counts the deadlines it missed)."""
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import json
 import sys
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import numpy as np
@@ -23,8 +24,8 @@ from nico.core.learning import Rbfn
 from nico.robot.launcher import Launcher, NodeSpec, describe_exit
 from nico.robot.sim_over_lcm import NoAnswerError, SimOverLcm
 from nico.skills.babbling import BabbleConfig, to_start_posture
-from nico.skills.reach_args import nico_reach_args
-from nico.skills.robot_reacher import RobotReachConfig, RobotReacher
+from nico.skills.reach_args import nico_point_args, nico_reach_args
+from nico.skills.robot_reacher import RobotReachConfig, RobotReacher, point_on_robot
 
 #: The LCM URL of a run's processes: multicast that stays on this machine, with receive buffers that hold two
 #: 640×480 stereo pairs (every subscriber's socket gets them; the kernel allows at most net.core.rmem_max).
@@ -90,6 +91,64 @@ def _report(launcher: Launcher, name: str) -> dict | None:
     return None
 
 
+class RobotProcesses:
+    """nico-sim and nico-reach as processes, the robot readied as ready_robot readies it (calibrated, at the
+    keyframe posture, settled), and the reacher that drives them (``reacher``), for ``with``; nico-reach runs
+    the reacher's reaches, or with ``pointing`` its points. On leaving, every node is stopped; ``run``
+    holds how each ended and its report. NodeDied (naming the node and how it ended) if one ends first."""
+
+    def __init__(
+        self,
+        model_path: str,
+        babbling: BabbleConfig,
+        config: RobotReachConfig,
+        options: ProcessOptions,
+        pointing: bool = False,
+    ):
+        self.model_path, self.babbling, self.config, self.options = model_path, babbling, config, options
+        self.pointing = pointing
+        self.launcher = Launcher([], options.logs, None, options.grace_s)
+        self.run: dict = {}
+
+    def __enter__(self) -> RobotProcesses:
+        check_receive_buffer()
+        try:
+            self.launcher.add(NodeSpec("sim", tuple(nico_sim_command(self.babbling, self.options))))
+            with self.watching():
+                world = SimOverLcm(self.options.url, self.babbling.description)
+                to_start_posture(world.robot, self.babbling)
+                net = Rbfn.load(self.model_path)
+                self.reacher = RobotReacher.over_lcm(world, net, self.config, self.pointing)
+                args = (nico_point_args if self.pointing else nico_reach_args)(self.reacher, self.model_path)
+                args += ["--lockstep", "--lcm-url", self.options.url, "--json"]
+                self.launcher.add(NodeSpec("reach", (binary("nico-reach"), *args)))
+                wait_for_start(self.launcher, "reach", "nico-reach:")
+        except BaseException:
+            self.__exit__(None, None, None)
+            raise
+        return self
+
+    @contextlib.contextmanager
+    def watching(self) -> Iterator[None]:
+        """NodeDied for an LCM timeout, or at the end of the block, if a node has ended."""
+        try:
+            yield
+        except (NoAnswerError, drivers.DriverError) as error:
+            self.check(f": {error}")
+            raise
+        self.check(" during the run")
+
+    def check(self, why: str = "") -> None:
+        """NodeDied if a node has ended."""
+        if (name := self.launcher.ended()) is not None:
+            code = self.launcher.processes[name].poll()
+            raise NodeDied(f"node '{name}' {describe_exit(code)}{why}")
+
+    def __exit__(self, *exc) -> None:
+        codes = self.launcher.stop()
+        self.run = {"nodes": {n: _report(self.launcher, n) for n in codes}, "exit_codes": codes}
+
+
 def reaches(
     model_path: str,
     world_targets: np.ndarray,
@@ -98,41 +157,33 @@ def reaches(
     options: ProcessOptions,
     progress: Callable[[int], None] = lambda k: None,
 ) -> dict:
-    """nico-sim and nico-reach started as processes, the robot readied as ready_robot readies it (calibrated,
-    at the keyframe posture, settled), then RobotReacher's reach to each target. Returns the reaches and each
-    node's report; NodeDied (naming the node and how it ended) if one ends before the run."""
-    check_receive_buffer()
-    sim_node = NodeSpec("sim", tuple(nico_sim_command(babbling, options)))
-    launcher = Launcher([sim_node], options.logs, None, options.grace_s)
+    """RobotReacher's reach to each target, with the robot's nodes as processes (RobotProcesses). Returns the
+    reaches, each node's report and exit code."""
     results: list[dict] = []
-    try:
-        launcher.start()
-        try:
-            world = SimOverLcm(options.url, babbling.description)
-            to_start_posture(world.robot, babbling)
-            reacher = RobotReacher.over_lcm(world, Rbfn.load(model_path), reach_config)
-            args = nico_reach_args(reacher, model_path)
-            reach = (binary("nico-reach"), *args, "--lockstep", "--lcm-url", options.url, "--json")
-            launcher.add(NodeSpec("reach", reach))
-            wait_for_start(launcher, "reach", "nico-reach:")
-            for k, target in enumerate(world_targets, start=1):
-                results.append(reacher.reach(target))
-                progress(k)
-                if (name := launcher.ended()) is not None:
-                    break
-        except (NoAnswerError, drivers.DriverError) as error:
-            name = launcher.ended()
-            if name is None:
-                raise
-            raise NodeDied(
-                f"node '{name}' {describe_exit(launcher.processes[name].poll())}: {error}"
-            ) from None
-        if (name := launcher.ended()) is not None:
-            raise NodeDied(f"node '{name}' {describe_exit(launcher.processes[name].poll())} during the run")
-    finally:
-        codes = launcher.stop()
-    return {
-        "results": results,
-        "nodes": {name: _report(launcher, name) for name in codes},
-        "exit_codes": codes,
-    }
+    with RobotProcesses(model_path, babbling, reach_config, options) as nodes, nodes.watching():
+        for k, target in enumerate(world_targets, start=1):
+            results.append(nodes.reacher.reach(target))
+            progress(k)
+            nodes.check(" during the run")
+    return {"results": results, **nodes.run}
+
+
+def points(
+    model_path: str,
+    count: int,
+    rng: np.random.Generator,
+    babbling: BabbleConfig,
+    reach_config: RobotReachConfig,
+    options: ProcessOptions,
+    progress: Callable[[int], None] = lambda k: None,
+) -> dict:
+    """point_on_robot's points at ``count`` out-of-reach targets, with the robot's nodes as processes
+    (RobotProcesses, nico-reach started with ``--point``). Returns its summary, with each node's report and
+    exit code."""
+    with (
+        RobotProcesses(model_path, babbling, reach_config, options, pointing=True) as nodes,
+        nodes.watching(),
+    ):
+        summary = point_on_robot(nodes.reacher, count, rng, progress)
+    sim_s = nodes.run["nodes"]["sim"]["ticks"] * TICK_S
+    return summary | {"sim_s": sim_s, **nodes.run}

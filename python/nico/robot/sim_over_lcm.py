@@ -1,9 +1,9 @@
 """nico-sim in another process, from the client's side: the robot over LCM (``Robot.over_lcm``) in the
 calibration nico-sim reports, and what only a simulator offers beyond the robot's own messages — its scene's
 bodies moved (NICO_SCENE_COMMAND), stereo pairs of its newest state on request (NICO_STEREO_REQUEST, answered
-on NICO_STEREO) and the true hand for scoring (NICO_TRUTH_HAND). nico-sim runs with ``--calibrate
---stereo-on-request --truth``. The same calls as ``SimSenses`` (nico.robot.sim_senses) on the in-process
-simulator, so a skill runs unchanged on either."""
+on NICO_STEREO) and the true hand and shoulder for scoring (NICO_TRUTH_HAND, NICO_TRUTH_SHOULDER). nico-sim
+runs with ``--calibrate --stereo-on-request --truth``. The same calls as ``SimSenses`` (nico.robot.sim_senses)
+on the in-process simulator, so a skill runs unchanged on either."""
 
 from __future__ import annotations
 
@@ -51,11 +51,15 @@ class SimOverLcm:
         self.lc = lcm.LCM(url)
         self.utime = 0  #: the newest joint state's utime [us]: nico-sim's clock
         self._pair: nico_lcm.stereo_image_t | None = None
-        self._hand: nico_lcm.point3_t | None = None
+        #: the newest true positions by site (NICO_TRUTH_HAND, NICO_TRUTH_SHOULDER)
+        self._truth: dict[str, nico_lcm.point3_t] = {}
+        truth = {description.hand_site: runtime.TRUTH_HAND_CHANNEL}
+        truth[description.shoulder_site] = runtime.TRUTH_SHOULDER_CHANNEL
         self._calibration: bytes | None = None
         self.lc.subscribe(runtime.JOINT_STATE_CHANNEL, self._on_state)
         self.lc.subscribe(runtime.STEREO_CHANNEL, self._on_pair)
-        self.lc.subscribe(runtime.TRUTH_HAND_CHANNEL, self._on_hand)
+        for site, channel in truth.items():
+            self.lc.subscribe(channel, lambda _c, data, site=site: self._on_truth(site, data))
         self.lc.subscribe(runtime.JOINT_CALIBRATION_STATE_CHANNEL, self._on_calibration)
         self.robot = Robot.over_lcm(url, connect_timeout, answer_timeout, description)
         self._wait(lambda: self._calibration is not None, connect_timeout, "its calibration (--calibrate)")
@@ -72,8 +76,8 @@ class SimOverLcm:
     def _on_pair(self, _channel: str, data: bytes) -> None:
         self._pair = nico_lcm.stereo_image_t.decode(data)
 
-    def _on_hand(self, _channel: str, data: bytes) -> None:
-        self._hand = nico_lcm.point3_t.decode(data)
+    def _on_truth(self, site: str, data: bytes) -> None:
+        self._truth[site] = nico_lcm.point3_t.decode(data)
 
     def _on_calibration(self, _channel: str, data: bytes) -> None:
         self._calibration = data
@@ -117,9 +121,15 @@ class SimOverLcm:
 
     def hand_m(self) -> np.ndarray:
         """The true hand now [m, world] (for scoring: what the robot cannot know)."""
-        self._wait(
-            lambda: self._hand is not None and self._hand.utime >= self.utime,
-            self.answer_timeout,
-            "true hand (--truth)",
-        )
-        return np.asarray(self._hand.position, float)
+        return self.site_m(self.description.hand_site)
+
+    def site_m(self, site: str) -> np.ndarray:
+        """A site's true position now [m, world]: the hand's or the shoulder's (nico-sim publishes those)."""
+        if site not in (self.description.hand_site, self.description.shoulder_site):
+            raise ValueError(f"nico-sim tells the truth of the hand and the shoulder only, not of '{site}'")
+
+        def told() -> bool:
+            return site in self._truth and self._truth[site].utime >= self.utime
+
+        self._wait(told, self.answer_timeout, f"true position of '{site}' (--truth)")
+        return np.asarray(self._truth[site].position, float)

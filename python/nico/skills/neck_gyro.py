@@ -8,7 +8,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from nico._core import nodes, sim
+from nico._core import sim
 from nico.core import control
 from nico.robot.handle import Robot
 
@@ -58,6 +58,5 @@ class NeckGyro:
 
     def _read(self) -> tuple[int, np.ndarray, np.ndarray]:
         s = self.robot.sim.gyro.read()
-        # stamped by the clock of the robot's messages, which a reach node's gyro samples carry too
-        utime = self.robot.motors.utime if isinstance(self.robot.motors, nodes.LockstepDriver) else s.utime
-        return int(utime), np.asarray(s.angular_velocity, float), self.neck_deg()
+        # stamped by the robot's clock, which a reach node's gyro samples carry too
+        return self.robot.utime, np.asarray(s.angular_velocity, float), self.neck_deg()

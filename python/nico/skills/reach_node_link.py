@@ -117,10 +117,12 @@ class LockstepReachNode(_Link):
 
 
 class ProcessReachNode(_Link):
-    """nico-reach in another process, on ``world``'s LCM; it hears the joint state and the gyro itself."""
+    """nico-reach in another process, on ``world``'s LCM; it hears the joint state and the gyro itself.
+    ``pointing``: it was started with ``--point`` (reach_args.nico_point_args), else to reach
+    (reach_args.nico_reach_args)."""
 
-    def __init__(self, world: SimOverLcm):
-        self.world, self.bus = world, world.lc
+    def __init__(self, world: SimOverLcm, pointing: bool = False):
+        self.world, self.bus, self.pointing = world, world.lc, pointing
         self._status: nico_lcm.reach_status_t | None = None
         self._command: nico_lcm.joint_command_t | None = None
         self._last_command = np.zeros(0)
@@ -138,10 +140,9 @@ class ProcessReachNode(_Link):
         return self.world.utime
 
     def begin(self, controller: control.ReachController, looking: bool = False) -> None:
-        """nico-reach's own controller (``controller``, this process's copy of it, goes unused) starts over
-        when a look begins."""
-        if looking:
-            self.publish_point(runtime.TARGET_CHANNEL, None)
+        """nico-reach's own controller (``controller``, this process's copy of it, goes unused) starts over,
+        as a new one would."""
+        self.publish_point(runtime.TARGET_CHANNEL, None)
 
     def set_target(self, seen: tuple[np.ndarray, ...]) -> None:
         self.publish_target(seen)

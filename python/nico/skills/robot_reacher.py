@@ -113,10 +113,19 @@ class RobotReacher:
         }
 
     @classmethod
-    def over_lcm(cls, world: SimOverLcm, net: Rbfn, config: RobotReachConfig | None = None) -> RobotReacher:
+    def over_lcm(
+        cls, world: SimOverLcm, net: Rbfn, config: RobotReachConfig | None = None, pointing: bool = False
+    ) -> RobotReacher:
         """The reacher of the robot of a nico-sim in another process (``world``), its controller in a
-        ``nico-reach --lockstep`` on the same LCM started with ``reach_args.nico_reach_args`` of it."""
-        return cls(world.robot, net, config, senses=world, link=ProcessReachNode(world))
+        ``nico-reach --lockstep`` on the same LCM started with ``reach_args.nico_reach_args`` of it (with
+        ``pointing``, ``nico_point_args``: then it points and does not reach)."""
+        return cls(world.robot, net, config, senses=world, link=ProcessReachNode(world, pointing))
+
+    def _check_link(self, pointing: bool) -> None:
+        """ValueError if the reach node is another process's, started for the other of reach and point."""
+        if isinstance(self.link, ProcessReachNode) and self.link.pointing != pointing:
+            started, asked = ("--point", "reach") if self.link.pointing else ("to reach", "point")
+            raise ValueError(f"nico-reach of another process was started {started}; it cannot {asked}")
 
     def _predict(self, theta_deg: np.ndarray) -> np.ndarray:
         return np.asarray(self.net.predict(np.asarray(theta_deg, float)))
@@ -229,6 +238,7 @@ class RobotReacher:
         ``neck_turn_deg``, neck joint -> deg, from the reference posture), move to the mid-range posture
         (where every reach starts, §4.3), reach for it; the head then turns back. Returns what happened,
         with the true final error."""
+        self._check_link(pointing=False)
         controller = self._controller()
         seen = self._see_target(target_world_m, neck_turn_deg, controller)
         if seen is None:
@@ -293,10 +303,8 @@ class RobotReacher:
         """Point at an out-of-reach target ball, blind: the ReachController in pointing mode with
         pointing.point_at's settings (aimed at the line from the shoulder as f~ places it), one step per
         tick. Returns what happened, with the true angle between
-        the arm line (shoulder -> hand ball) and the shoulder -> target line. In process only: a nico-reach
-        of another process runs the one controller its options made, a reaching one."""
-        if isinstance(self.link, ProcessReachNode):
-            raise ValueError("pointing runs on an in-process robot; nico-reach in another process reaches")
+        the arm line (shoulder -> hand ball) and the shoulder -> target line."""
+        self._check_link(pointing=True)
         seen = self._see_target(target_world_m)
         if seen is None:
             return {"seen": False}
@@ -344,7 +352,8 @@ def point_on_robot(
     inside the 320×240 images), drawn until it has seen that many (the table hides some). Angles [deg]."""
     arm = ArmKinematics()
     rig = vision.peripheral_rig_from_model(reacher.config.coarse_width)
-    sim_before = reacher.robot.sim.time
+    simulator = reacher.robot.sim  # None over LCM: its caller knows the simulated time
+    sim_before = simulator.time if simulator is not None else None
     results, unseen = [], 0
     while len(results) < count and unseen < 10 * count:
         target = pointing.pointing_targets(arm, rig, 1, rng, border_margin_px=30.0)
@@ -363,7 +372,7 @@ def point_on_robot(
         "fraction_within_3deg": float(np.mean(angles <= 3.0)),
         "aligned": int(sum(r["state"] == "POINTING" for r in results)),
         "mean_ticks": float(np.mean([r["ticks"] for r in results])),
-        "sim_s": reacher.robot.sim.time - sim_before,
+        "sim_s": simulator.time - sim_before if simulator is not None else None,
         "angles_deg": angles.tolist(),
     }
 

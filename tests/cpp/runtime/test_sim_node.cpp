@@ -215,16 +215,19 @@ TEST(SimNode, TheWatchdogHoldsJointsWhoseCommandsStop) {
   EXPECT_GT(std::abs(s.motors().read(pan).counts - start), 1500) << "not stopped 300 ms after the joint command";
 }
 
-TEST(SimNode, PublishesTheTrueHandAndReportsItsCalibrationWhenAsked) {
+TEST(SimNode, PublishesTheTrueHandAndShoulderAndReportsItsCalibrationWhenAsked) {
   sim::Simulator s(kScene);
   runtime::LcmBus bus("memq://");
   nodes::SimNodeOptions options;
   options.publish_truth = options.report_calibration = true;
   nodes::SimNode node(s, bus, options);
-  std::vector<nico_lcm::point3_t> hands;
+  std::vector<nico_lcm::point3_t> hands, shoulders;
   std::vector<nico_lcm::joint_calibration_t> reports;
   bus.subscribe(runtime::kTruthHandChannel, [&](const std::string&, const std::vector<uint8_t>& b) {
     hands.push_back(runtime::decode_message<nico_lcm::point3_t>(b.data(), b.size()));
+  });
+  bus.subscribe(runtime::kTruthShoulderChannel, [&](const std::string&, const std::vector<uint8_t>& b) {
+    shoulders.push_back(runtime::decode_message<nico_lcm::point3_t>(b.data(), b.size()));
   });
   bus.subscribe(runtime::kJointCalibrationStateChannel, [&](const std::string&, const std::vector<uint8_t>& b) {
     reports.push_back(runtime::decode_message<nico_lcm::joint_calibration_t>(b.data(), b.size()));
@@ -245,6 +248,9 @@ TEST(SimNode, PublishesTheTrueHandAndReportsItsCalibrationWhenAsked) {
   EXPECT_EQ(hands.back().utime, node.state_utime());
   EXPECT_EQ(hands.back().frame, "world");
   EXPECT_LT((Eigen::Map<const Eigen::Vector3d>(hands.back().position) - s.truth().hand()).norm(), 1e-12);
+  ASSERT_EQ(shoulders.size(), 11u);
+  const Eigen::Vector3d shoulder = s.truth().site_position(s.robot().shoulder_site);
+  EXPECT_LT((Eigen::Map<const Eigen::Vector3d>(shoulders.back().position) - shoulder).norm(), 1e-12);
   ASSERT_EQ(reports.size(), 1u) << "once a second, with the motor info";
   const auto reported = runtime::from_message(reports.back());
   for (const auto& name : joints.names()) EXPECT_EQ(reported.counts(name, 0.1), joints.counts(name, 0.1)) << name;
