@@ -1,10 +1,10 @@
 /// nico-sim: the simulated robot as a standalone LCM node, in real time at 10 Hz. Publishes
 /// NICO_JOINT_STATE, NICO_IMU and NICO_MOTOR_INFO (and NICO_LOOP_STATS once a second); obeys
 /// NICO_MOTOR_COMMAND (raw counts), NICO_JOINT_COMMAND (once calibrated), NICO_SCENE_COMMAND
-/// and NICO_JOINT_CALIBRATION. Once calibrated it reports its calibration (NICO_JOINT_CALIBRATION_STATE) once a
-/// second; optionally it publishes stereo pairs (periodically, or on NICO_STEREO_REQUEST) and the true hand.
-/// Stale and out-of-order commands are rejected and counted; joint commands beyond the joint ranges are clamped;
-/// joints whose joint commands stop are held.
+/// and NICO_JOINT_CALIBRATION. Each tick it publishes its simulated time (NICO_SIM_CLOCK); once calibrated it
+/// reports its calibration (NICO_JOINT_CALIBRATION_STATE) once a second; optionally it publishes stereo pairs
+/// (periodically, or on NICO_STEREO_REQUEST) and the true hand. Stale and out-of-order commands are rejected and
+/// counted; joint commands beyond the joint ranges are clamped; joints whose joint commands stop are held.
 
 #include <csignal>
 #include <cstdlib>
@@ -40,7 +40,7 @@ bool parse_vector3(const std::string& text, Eigen::Vector3d& out) {
 }
 
 void print_json(const nico::runtime::LoopStatistics& s, const nico::nodes::SimNodeCounters& c,
-                const nico::nodes::StereoOnRequest* requests) {
+                const nico::nodes::ImagesOnRequest* requests) {
   std::ostringstream out;
   out << std::setprecision(6) << "{\"node\": \"nico-sim\", \"ticks\": " << s.ticks
       << ", \"deadline_misses\": " << s.deadline_misses << ", \"tick_compute_p50_ms\": " << s.compute_p50 * 1e3
@@ -50,8 +50,8 @@ void print_json(const nico::runtime::LoopStatistics& s, const nico::nodes::SimNo
       << ", \"motor_commands\": " << c.motor_commands << ", \"joint_commands\": " << c.joint_commands
       << ", \"scene_commands\": " << c.scene_commands << ", \"calibrations\": " << c.calibrations
       << ", \"clamped\": " << c.clamped << ", \"watchdog_trips\": " << c.watchdog_trips
-      << ", \"stereo_requests\": " << (requests ? requests->published() : 0)
-      << ", \"rejected_stereo_requests\": " << (requests ? requests->rejected() : 0)
+      << ", \"image_requests\": " << (requests ? requests->published() : 0)
+      << ", \"rejected_image_requests\": " << (requests ? requests->rejected() : 0)
       << ", \"render_s\": " << (requests ? requests->render_seconds() : 0.0) << "}";
   std::cout << out.str() << std::endl;
 }
@@ -61,7 +61,7 @@ void print_json(const nico::runtime::LoopStatistics& s, const nico::nodes::SimNo
 int main(int argc, char** argv) {
   std::string url, scene = "reach", joints_path, robot_path = nico::apps::default_robot_path();
   double duration = 0.0, speed = 1.0, max_age = 0.5, watchdog = 0.3, stereo_rate = 0.0;
-  bool calibrate = false, quiet = false, json = false, truth = false, stereo_on_request = false;
+  bool calibrate = false, quiet = false, json = false, truth = false, images_on_request = false;
   nico::sim::SimOptions options;
   nico::sim::Resolution stereo_resolution{320, 240};
   CLI::App app("The simulated Nico as an LCM node, real time at 10 Hz (simulated 100 ms per tick).", "nico-sim");
@@ -129,9 +129,9 @@ int main(int argc, char** argv) {
          "stereo image size [pixels]: 80x60, 160x120, 320x240 or 640x480")
       ->type_name("WxH")
       ->default_str("320x240");
-  app.add_flag("--stereo-on-request", stereo_on_request,
-               "answer each NICO_STEREO_REQUEST with a pair of the newest state on NICO_STEREO; the clock stands "
-               "still while it renders");
+  app.add_flag("--images-on-request", images_on_request,
+               "answer each NICO_STEREO_REQUEST with a pair of the newest state on NICO_STEREO, and each "
+               "NICO_CAMERA_REQUEST with that camera's image on NICO_CAMERA; the clock stands still while it renders");
   app.add_flag(
       "--truth", truth,
       "publish the true hand and shoulder each tick (NICO_TRUTH_HAND, NICO_TRUTH_SHOULDER; world frame), for scoring");
@@ -154,6 +154,7 @@ int main(int argc, char** argv) {
     node_options.speed = speed;
     node_options.publish_truth = truth;
     node_options.report_calibration = true;
+    node_options.publish_sim_clock = true;
     nico::nodes::SimNode node(sim, bus, node_options);
     if (calibrate) {
       const auto table =
@@ -163,8 +164,8 @@ int main(int argc, char** argv) {
     }
     if (stereo_rate > 0)  // in simulated time: one pair every round(10 Hz / rate) ticks
       node.add_tick_hook(nico::nodes::StereoPublisher(sim, stereo_rate, stereo_resolution));
-    std::optional<nico::nodes::StereoOnRequest> requests;
-    if (stereo_on_request) requests.emplace(sim, bus, [&node] { return node.state_utime(); });
+    std::optional<nico::nodes::ImagesOnRequest> requests;
+    if (images_on_request) requests.emplace(sim, bus, [&node] { return node.state_utime(); });
     const auto rendering = [&] { return requests ? requests->render_seconds() : 0.0; };
     if (!quiet)
       std::cout << "nico-sim: " << sim.world().joints().size() << " joints, seed " << options.seed << ", on '"

@@ -42,6 +42,9 @@ void bind_loop_and_drivers(py::module_& m) {
   m.attr("JOINT_CALIBRATION_STATE_CHANNEL") = kJointCalibrationStateChannel;
   m.attr("TRUTH_HAND_CHANNEL") = kTruthHandChannel;
   m.attr("TRUTH_SHOULDER_CHANNEL") = kTruthShoulderChannel;
+  m.attr("CAMERA_CHANNEL") = kCameraChannel;
+  m.attr("CAMERA_REQUEST_CHANNEL") = kCameraRequestChannel;
+  m.attr("SIM_CLOCK_CHANNEL") = kSimClockChannel;
   m.def(
       "calibration_from_message",
       [](const py::bytes& bytes) {

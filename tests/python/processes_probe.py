@@ -2,9 +2,11 @@
 lcm_processes.run_probe).
 
 `python processes_probe.py TMP_DIR MODEL MODE COUNT SPEED` on a readied in-process lock-step robot, then with
-nico-sim (at --speed SPEED) and nico-reach as processes (reach_processes): MODE reach reaches for COUNT
+nico-sim (at --speed SPEED) and nico-reach as processes (robot_processes): MODE reach reaches for COUNT
 targets (robot_reach.targets), point points at COUNT out-of-reach ones (point_on_robot), kill reaches with
-nico-reach killed (SIGKILL) after the first reach and reports how the run ended. Prints one JSON line.
+nico-reach killed (SIGKILL) after the first reach and reports how the run ended; attend runs a joint-attention
+session of COUNT episodes, four in five of them learning (embodied.session), in process and with nico-sim and
+the head-pose node as processes (attention_processes). Prints one JSON line.
 """
 
 import os
@@ -15,7 +17,8 @@ from pathlib import Path
 import numpy as np
 from lcm_processes import emit
 from nico.core.learning import Rbfn
-from nico.experiments import reach_processes, robot_reach
+from nico.experiments import attention_processes, node_processes, robot_processes, robot_reach
+from nico.skills.attention import embodied
 from nico.skills.babbling import BabbleConfig, ready_robot
 from nico.skills.robot_reacher import RobotReachConfig, RobotReacher, point_on_robot
 
@@ -33,21 +36,38 @@ def children(pattern: str) -> list[int]:
     return pids
 
 
-def killed(model: str, targets: np.ndarray, options: reach_processes.ProcessOptions) -> dict:
+def killed(model: str, targets: np.ndarray, options: node_processes.ProcessOptions) -> dict:
     def kill_reach(k: int) -> None:
         if k == 1:
             for pid in children("nico-reach"):
                 os.kill(pid, signal.SIGKILL)
 
     try:
-        reach_processes.reaches(model, targets, BABBLING, CONFIG, options, kill_reach)
-    except reach_processes.NodeDied as error:
+        robot_processes.reaches(model, targets, BABBLING, CONFIG, options, kill_reach)
+    except node_processes.NodeDied as error:
         return {"died": str(error), "left": children("nico-")}
     return {"died": None, "left": children("nico-")}
 
 
+def attended(result: dict) -> dict:
+    """What a session learned and answered, in JSON."""
+    trials = result["samples"]["test"][1]
+    metrics = {k: v for k, v in result["metrics"].items() if isinstance(v, int | float | str)}
+    episodes = [(e.pointed_at, e.looked_at, e.times_s.tolist(), e.head.tolist()) for e in result["episodes"]]
+    return {"episodes": episodes, "trials": [list(t) for t in trials], "metrics": metrics}
+
+
 def main(tmp: Path, model: str, mode: str, count: int, speed: float) -> None:
-    options = reach_processes.ProcessOptions(logs=tmp / "nodes", speed=speed)
+    options = node_processes.ProcessOptions(logs=tmp / "nodes", speed=speed)
+    if mode == "attend":
+        net, train = Rbfn.load(model), count * 4 // 5
+        here = embodied.session(net, ["dan"], train, count - train, seed=2)
+        there = attention_processes.session(net, ["dan"], train, count - train, options, seed=2)
+        emit(
+            {"in_process": attended(here), **attended(there), "nodes": there["nodes"]}
+            | {"exit_codes": there["exit_codes"], "left": children("nico")}
+        )
+        return
     targets = robot_reach.targets(count, 4)
     if mode == "kill":
         emit(killed(model, targets, options))
@@ -55,11 +75,11 @@ def main(tmp: Path, model: str, mode: str, count: int, speed: float) -> None:
     reacher = RobotReacher(ready_robot(BABBLING), Rbfn.load(model), CONFIG)
     if mode == "reach":
         here = robot_reach.reaches(reacher, targets)
-        there = reach_processes.reaches(model, targets, BABBLING, CONFIG, options)
+        there = robot_processes.reaches(model, targets, BABBLING, CONFIG, options)
     else:
         rng = (np.random.default_rng(5) for _ in range(2))
         here = point_on_robot(reacher, count, next(rng))
-        there = reach_processes.points(model, count, next(rng), BABBLING, CONFIG, options)
+        there = robot_processes.points(model, count, next(rng), BABBLING, CONFIG, options)
     emit({"in_process": here, **there, "left": children("nico-")})
 
 

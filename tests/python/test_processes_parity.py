@@ -1,16 +1,17 @@
-"""The reach stage on the robot gives the same reaches lock-step in one process and with nico-sim and
-nico-reach as processes over real LCM on a real-time clock (private network namespace), target by target; so
-do the point stage's points; and a node that dies ends the run, named, with no process left behind."""
+"""The robot's stages give the same results lock-step in one process and with their nodes as processes over
+real LCM on a real-time clock (private network namespace): the reach stage with nico-sim and nico-reach,
+target by target; the point stage's points; a joint-attention session with nico-sim and the head-pose node,
+episode by episode and answer by answer. A node that dies ends the run, named, with no process left behind."""
 
 import numpy as np
 import pytest
 from lcm_processes import needs_namespace, run_probe, train_arm_model
 from nico.body.kinematics import ArmKinematics
 
-TARGETS = 20
+TARGETS = EPISODES = 20
 #: nico-sim's --speed: twice real time leaves every tick 50 ms for its messages (a 640×480 pair's render
-#: stops the clock)
-SPEED = 2.0
+#: stops the clock); joint attention, whose ticks carry less, runs at four times
+SPEED, ATTENTION_SPEED = 2.0, 4.0
 
 
 @pytest.fixture(scope="module")
@@ -31,7 +32,7 @@ def test_twenty_reaches_as_processes_land_within_half_a_millimetre_of_the_lock_s
     sim, reach = result["nodes"]["sim"], result["nodes"]["reach"]
     # every command nico-reach sent, nico-sim obeyed; every pair asked for was rendered; nothing rejected
     assert reach["commands"] == sim["joint_commands"] > 0
-    assert sim["stereo_requests"] > 2 * TARGETS and sim["rejected_stereo_requests"] == 0
+    assert sim["image_requests"] > 2 * TARGETS and sim["rejected_image_requests"] == 0
     assert sim["invalid"] == sim["stale"] == reach["stale_messages"] == reach["invalid"] == 0
     assert result["exit_codes"] == {"sim": 0, "reach": 0} and result["left"] == []
 
@@ -45,6 +46,29 @@ def test_points_as_processes_end_along_the_lock_step_ones(tmp_path, model_file):
     assert max(here["angles_deg"]) < 10.0  # pointing, not two runs failing alike
     assert result["nodes"]["reach"]["commands"] == result["nodes"]["sim"]["joint_commands"] > 0
     assert result["exit_codes"] == {"sim": 0, "reach": 0} and result["left"] == []
+
+
+@needs_namespace
+def test_a_joint_attention_session_as_processes_learns_and_answers_as_the_lock_step_one(tmp_path, model_file):
+    result = run_probe(
+        "processes_probe.py", tmp_path, model_file, "attend", EPISODES, ATTENTION_SPEED, timeout=600
+    )
+    here, there = result["in_process"], result
+    assert len(here["episodes"]) + len(here["trials"]) == EPISODES
+    # the same objects pointed at and looked at; frame by frame the same head poses received at the same times
+    for a, b in zip(here["episodes"], there["episodes"], strict=True):
+        assert a[:2] == b[:2]
+        np.testing.assert_allclose(b[2], a[2], atol=1e-6)
+        np.testing.assert_allclose(b[3], a[3], atol=1e-6)
+    # the same objects recognised, and indicated by the answering points
+    assert here["trials"] == there["trials"]
+    for key in ("recognition_rate", "frames", "pointing_indicated_fraction", "objects_seen"):
+        assert here["metrics"][key] == there["metrics"][key], key
+    assert there["metrics"]["frames"] > 30 * EPISODES and there["metrics"]["head_pose_found_fraction"] == 1.0
+    node = result["nodes"]["head_pose"]
+    assert node["frames"] == there["metrics"]["frames"] and node["rejected"] == 0
+    assert result["nodes"]["sim"]["rejected_image_requests"] == result["nodes"]["sim"]["invalid"] == 0
+    assert result["exit_codes"] == {"sim": 0, "head_pose": 0} and result["left"] == []
 
 
 @needs_namespace

@@ -11,6 +11,7 @@
 #include <nico_lcm/motor_info_t.hpp>
 #include <nico_lcm/point3_t.hpp>
 #include <nico_lcm/scene_command_t.hpp>
+#include <nico_lcm/tick_t.hpp>
 #include <stdexcept>
 
 #include "nico/runtime/calibration_message.hpp"
@@ -165,6 +166,11 @@ void SimNode::tick(int64_t utime) {
   sim_.tick();
   publish_state(utime);
   if (options_.publish_truth) publish_truth(utime);
+  if (options_.publish_sim_clock) {
+    nico_lcm::tick_t clock;
+    clock.utime = std::llround(sim_.time() * 1e6);
+    publish(bus_, runtime::kSimClockChannel, clock);
+  }
   if (options_.info_every_ticks > 0 && ticks_ % options_.info_every_ticks == 0) {
     publish_motor_info(utime);
     if (options_.report_calibration && calibration_)

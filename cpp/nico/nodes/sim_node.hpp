@@ -34,6 +34,10 @@ struct SimNodeOptions {
   /// Once calibrated, publish the calibration with the motor info (NICO_JOINT_CALIBRATION_STATE), so that a client
   /// that connects later works in the robot's calibration.
   bool report_calibration = false;
+  /// Each tick also publish the simulated time (tick_t on NICO_SIM_CLOCK: microseconds of simulated time since
+  /// power-on), the clock a client stamps by whose own stamps must not count the wall-clock time the simulator
+  /// stood still.
+  bool publish_sim_clock = false;
 };
 
 /// What the node has received, by outcome.

@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <nico_lcm/camera_request_t.hpp>
+#include <nico_lcm/image_t.hpp>
 #include <nico_lcm/stereo_image_t.hpp>
 #include <nico_lcm/stereo_request_t.hpp>
 #include <stdexcept>
@@ -72,29 +74,57 @@ void StereoPublisher::operator()(sim::Simulator& sim, runtime::LcmBus& bus, int6
   ++published_;
 }
 
-StereoOnRequest::StereoOnRequest(sim::Simulator& sim, runtime::LcmBus& bus, std::function<int64_t()> state_utime)
+ImagesOnRequest::ImagesOnRequest(sim::Simulator& sim, runtime::LcmBus& bus, std::function<int64_t()> state_utime)
     : sim_(sim), bus_(bus), state_utime_(std::move(state_utime)), renderer_(sim.world()) {
-  subscription_ = bus_.subscribe(runtime::kStereoRequestChannel,
-                                 [this](const std::string&, const std::vector<uint8_t>& b) { on_request(b); });
+  using Bytes = std::vector<uint8_t>;
+  subscriptions_.push_back(bus_.subscribe(runtime::kStereoRequestChannel,
+                                          [this](const std::string&, const Bytes& b) { on_stereo_request(b); }));
+  subscriptions_.push_back(bus_.subscribe(runtime::kCameraRequestChannel,
+                                          [this](const std::string&, const Bytes& b) { on_camera_request(b); }));
 }
 
-StereoOnRequest::~StereoOnRequest() { bus_.unsubscribe(subscription_); }
+ImagesOnRequest::~ImagesOnRequest() {
+  for (const int s : subscriptions_) bus_.unsubscribe(s);
+}
 
-void StereoOnRequest::on_request(const std::vector<uint8_t>& bytes) {
+namespace {
+
+sim::Resolution requested(int32_t width, int32_t height) {
+  const sim::Resolution resolution{width, height};
+  if (!supported(resolution))
+    throw std::invalid_argument("unsupported image size " + std::to_string(width) + "x" + std::to_string(height));
+  return resolution;
+}
+
+}  // namespace
+
+void ImagesOnRequest::serve(const std::function<void()>& render) {
   try {
-    const auto msg = runtime::decode_message<nico_lcm::stereo_request_t>(bytes.data(), bytes.size());
-    const sim::Resolution resolution{msg.width, msg.height};
-    if (!supported(resolution))
-      throw std::invalid_argument("unsupported image size " + std::to_string(msg.width) + "x" +
-                                  std::to_string(msg.height));
     const auto start = std::chrono::steady_clock::now();
-    publish_pair(sim_, renderer_, bus_, resolution, state_utime_());
+    render();
     render_seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     ++published_;
   } catch (const std::exception& e) {
     ++rejected_;
     last_error_ = e.what();
   }
+}
+
+void ImagesOnRequest::on_stereo_request(const std::vector<uint8_t>& bytes) {
+  serve([&] {
+    const auto msg = runtime::decode_message<nico_lcm::stereo_request_t>(bytes.data(), bytes.size());
+    publish_pair(sim_, renderer_, bus_, requested(msg.width, msg.height), state_utime_());
+  });
+}
+
+void ImagesOnRequest::on_camera_request(const std::vector<uint8_t>& bytes) {
+  serve([&] {
+    const auto msg = runtime::decode_message<nico_lcm::camera_request_t>(bytes.data(), bytes.size());
+    nico_lcm::image_t image;
+    fill_image(image, renderer_, msg.camera, requested(msg.width, msg.height), msg.utime);
+    const auto encoded = runtime::encode_message(image);
+    bus_.publish(runtime::kCameraChannel, encoded.data(), encoded.size());
+  });
 }
 
 }  // namespace nico::nodes

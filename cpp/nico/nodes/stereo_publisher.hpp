@@ -34,17 +34,18 @@ class StereoPublisher {
   int64_t published_ = 0;
 };
 
-/// nico-sim's pairs on request: each stereo_request_t on NICO_STEREO_REQUEST is answered at once with a pair of
-/// the simulator's newest state at the size asked for, on NICO_STEREO, stamped `state_utime()`. A request of an
-/// unsupported size, or a malformed one, is rejected and counted.
-class StereoOnRequest {
+/// nico-sim's images on request, of the simulator's newest state at the size asked for: each stereo_request_t on
+/// NICO_STEREO_REQUEST is answered at once with the peripheral pair on NICO_STEREO, stamped `state_utime()`; each
+/// camera_request_t on NICO_CAMERA_REQUEST with that camera's image_t on NICO_CAMERA, stamped with the request's
+/// utime. A request of an unsupported size or an unknown camera, or a malformed one, is rejected and counted.
+class ImagesOnRequest {
  public:
   /// Subscribes on `bus` until destroyed; `sim` and `bus` must outlive it. Renders on the thread that handles
   /// `bus`.
-  StereoOnRequest(sim::Simulator& sim, runtime::LcmBus& bus, std::function<int64_t()> state_utime);
-  ~StereoOnRequest();
-  StereoOnRequest(const StereoOnRequest&) = delete;
-  StereoOnRequest& operator=(const StereoOnRequest&) = delete;
+  ImagesOnRequest(sim::Simulator& sim, runtime::LcmBus& bus, std::function<int64_t()> state_utime);
+  ~ImagesOnRequest();
+  ImagesOnRequest(const ImagesOnRequest&) = delete;
+  ImagesOnRequest& operator=(const ImagesOnRequest&) = delete;
 
   int64_t published() const { return published_; }
   int64_t rejected() const { return rejected_; }
@@ -53,13 +54,16 @@ class StereoOnRequest {
   double render_seconds() const { return render_seconds_; }
 
  private:
-  void on_request(const std::vector<uint8_t>& bytes);
+  void on_stereo_request(const std::vector<uint8_t>& bytes);
+  void on_camera_request(const std::vector<uint8_t>& bytes);
+  /// Runs `render`, timing it; a throw is a rejected request.
+  void serve(const std::function<void()>& render);
 
   sim::Simulator& sim_;
   runtime::LcmBus& bus_;
   std::function<int64_t()> state_utime_;
   sim::CameraRenderer renderer_;
-  int subscription_ = -1;
+  std::vector<int> subscriptions_;
   int64_t published_ = 0, rejected_ = 0;
   double render_seconds_ = 0.0;
   std::string last_error_;

@@ -13,7 +13,10 @@ inline const std::string kJointCalibrationChannel = "NICO_JOINT_CALIBRATION";  /
 inline const std::string kImuChannel = "NICO_IMU";                             ///< imu_t
 inline const std::string kSceneCommandChannel = "NICO_SCENE_COMMAND";          ///< scene_command_t (simulator)
 inline const std::string kStereoChannel = "NICO_STEREO";                       ///< stereo_image_t
-inline const std::string kStereoRequestChannel = "NICO_STEREO_REQUEST";        ///< stereo_request_t, -> simulator
+inline const std::string kCameraChannel = "NICO_CAMERA";  ///< image_t: a simulator's camera image on request
+inline const std::string kCameraRequestChannel = "NICO_CAMERA_REQUEST";  ///< camera_request_t, -> simulator
+inline const std::string kSimClockChannel = "NICO_SIM_CLOCK";  ///< tick_t: a simulator's simulated time, each tick
+inline const std::string kStereoRequestChannel = "NICO_STEREO_REQUEST";  ///< stereo_request_t, -> simulator
 /// joint_calibration_t, robot -> all: the calibration the robot works with, for a client that connects
 inline const std::string kJointCalibrationStateChannel = "NICO_JOINT_CALIBRATION_STATE";
 inline const std::string kTruthHandChannel = "NICO_TRUTH_HAND";          ///< point3_t, world: a simulator's true hand

@@ -1,6 +1,7 @@
 #include "nico/runtime/message_codec.hpp"
 
 #include <algorithm>
+#include <nico_lcm/camera_request_t.hpp>
 #include <nico_lcm/head_pose_t.hpp>
 #include <nico_lcm/image_t.hpp>
 #include <nico_lcm/imu_t.hpp>
@@ -15,6 +16,7 @@
 #include <nico_lcm/reach_status_t.hpp>
 #include <nico_lcm/scene_command_t.hpp>
 #include <nico_lcm/stereo_image_t.hpp>
+#include <nico_lcm/stereo_request_t.hpp>
 #include <nico_lcm/tick_t.hpp>
 
 namespace nico::runtime {
@@ -35,11 +37,12 @@ TypeEntry entry() {
 // Every type in lcmtypes/ must appear here (a test compares this list with the .lcm files).
 const std::vector<TypeEntry>& registry() {
   static const std::vector<TypeEntry> types = {
-      entry<nico_lcm::head_pose_t>(),     entry<nico_lcm::image_t>(),          entry<nico_lcm::imu_t>(),
-      entry<nico_lcm::joint_command_t>(), entry<nico_lcm::joint_state_t>(),    entry<nico_lcm::loop_stats_t>(),
-      entry<nico_lcm::point3_t>(),        entry<nico_lcm::pointing_event_t>(), entry<nico_lcm::reach_status_t>(),
-      entry<nico_lcm::scene_command_t>(), entry<nico_lcm::stereo_image_t>(),   entry<nico_lcm::joint_calibration_t>(),
-      entry<nico_lcm::motor_command_t>(), entry<nico_lcm::motor_info_t>(),     entry<nico_lcm::tick_t>(),
+      entry<nico_lcm::head_pose_t>(),      entry<nico_lcm::image_t>(),          entry<nico_lcm::imu_t>(),
+      entry<nico_lcm::joint_command_t>(),  entry<nico_lcm::joint_state_t>(),    entry<nico_lcm::loop_stats_t>(),
+      entry<nico_lcm::point3_t>(),         entry<nico_lcm::pointing_event_t>(), entry<nico_lcm::reach_status_t>(),
+      entry<nico_lcm::scene_command_t>(),  entry<nico_lcm::stereo_image_t>(),   entry<nico_lcm::joint_calibration_t>(),
+      entry<nico_lcm::motor_command_t>(),  entry<nico_lcm::motor_info_t>(),     entry<nico_lcm::tick_t>(),
+      entry<nico_lcm::stereo_request_t>(), entry<nico_lcm::camera_request_t>(),
   };
   return types;
 }

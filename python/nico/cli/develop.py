@@ -42,9 +42,9 @@ class DevelopRun:
         TRANSPORTS[0],
         "How the simulated robot is commanded: lcm-lockstep (nico-sim's node and the LCM motor driver on an "
         "in-process bus, every command and reading as nico_lcm messages), direct (into the simulator's "
-        "driver; the same numbers, to measure what the bus costs) or processes (the reach and point stages' "
-        "movements on the robot by nico-sim and nico-reach as processes over udpm on a real-time clock, "
-        "their logs in <stage>/nodes/; the rest lcm-lockstep).",
+        "driver; the same numbers, to measure what the bus costs) or processes (the robot's movements in the "
+        "reach, point and joint-attention stages with nico-sim, nico-reach and the head-pose node as "
+        "processes over udpm on a real-time clock, their logs in <stage>/nodes/; the rest lcm-lockstep).",
     )
     lcm_log: str | None = option(
         None,
@@ -72,7 +72,7 @@ def develop(run: DevelopRun, out: str | None, as_json: bool) -> None:
     from nico.core import robot_description
     from nico.experiments import report
     from nico.experiments.develop import Development, StageNotReady, message_counts_since, plan_stages
-    from nico.experiments.reach_processes import NodeDied
+    from nico.experiments.node_processes import NodeDied
     from nico.robot import transport
 
     only = [s.strip() for s in run.stages.split(",") if s.strip()]

@@ -19,7 +19,14 @@ from nico.body.kinematics import ArmKinematics
 from nico.core import robot_description, vision
 from nico.core.learning import Rbfn
 from nico.core.robot_description import RobotDescription
-from nico.experiments import attention_figures, reach_processes, robot_reach, videos
+from nico.experiments import (
+    attention_figures,
+    attention_processes,
+    node_processes,
+    robot_processes,
+    robot_reach,
+    videos,
+)
 from nico.experiments import reach_tests as reach_experiment
 from nico.experiments.peers import forward_models
 from nico.experiments.run_folder import RunFolder
@@ -58,7 +65,7 @@ class DevelopConfig:
     )
     robot: str = ""  #: the robot's description (robot.toml); "" = Nico's
     #: The reach and point stages' movements on the robot by nico-sim and nico-reach as processes over LCM,
-    #: on a real-time clock (experiments.reach_processes), on a robot powered on afresh; the rest in process.
+    #: on a real-time clock (experiments.robot_processes), on a robot powered on afresh; the rest in process.
     processes: bool = False
 
     def effective(self) -> DevelopConfig:
@@ -305,15 +312,15 @@ class Development:
         """_reach_on_robot's reaches with nico-sim and nico-reach as processes; their logs and reports in
         reach/nodes/."""
         count = max(3, config.targets // 10)
-        run = reach_processes.reaches(
+        run = robot_processes.reaches(
             self._model_path(),
             robot_reach.targets(count, config.seed + 4, self.body),
             self._babble_config(),
             self._robot_config(),
-            reach_processes.ProcessOptions(logs=self.stage_dir("reach") / "nodes"),
+            node_processes.ProcessOptions(logs=self.stage_dir("reach") / "nodes"),
             lambda k: self.say("reach", f"on the robot, as processes: target {k}/{count}"),
         )
-        sim_s = run["nodes"]["sim"]["ticks"] * reach_processes.TICK_S
+        sim_s = run["nodes"]["sim"]["ticks"] * node_processes.TICK_S
         return robot_reach.summary(run["results"], sim_s) | {"transport": "processes", "nodes": run["nodes"]}
 
     def _point(self) -> dict:
@@ -355,13 +362,13 @@ class Development:
         count = max(3, config.pointing_targets // 4)
         rng = np.random.default_rng(config.seed + 5)
         if self.config.processes:
-            run = reach_processes.points(
+            run = robot_processes.points(
                 self._model_path(),
                 count,
                 rng,
                 self._babble_config(),
                 self._robot_config(),
-                reach_processes.ProcessOptions(logs=self.stage_dir("point") / "nodes"),
+                node_processes.ProcessOptions(logs=self.stage_dir("point") / "nodes"),
                 lambda k: self.say("point", f"on the robot, as processes: {k}/{count}"),
             )
             return run | {"transport": "processes"}
@@ -389,15 +396,28 @@ class Development:
         located in the peripheral images, every frame of the caregiver's head rendered and estimated."""
         train, test = (10, 3) if self.requested.quick else (100, 20)
         config = embodied_attention.EmbodiedConfig(camera_yaml=self._calibration(), aimed_pointing=True)
-        result = embodied_attention.session(
-            self._forward_model().net,
-            ["dan"],
-            train,
-            test,
-            self.config.seed,
-            config=config,
-            progress=lambda what, k, n: self.say("joint_attention", f"on the robot: {what} {k}/{n}"),
-        )
+        net, seed = self._forward_model().net, self.config.seed
+        if self.config.processes:
+            result = attention_processes.session(
+                net,
+                ["dan"],
+                train,
+                test,
+                node_processes.ProcessOptions(logs=self.stage_dir("joint_attention") / "nodes"),
+                seed,
+                config,
+                lambda what, k, n: self.say("joint_attention", f"on the robot, as processes: {what} {k}/{n}"),
+            )
+        else:
+            result = embodied_attention.session(
+                net,
+                ["dan"],
+                train,
+                test,
+                seed,
+                config=config,
+                progress=lambda what, k, n: self.say("joint_attention", f"on the robot: {what} {k}/{n}"),
+            )
         folder = self.stage_dir("joint_attention")
         attention_figures.velocity_figure(result["episodes"], 20, folder / "head_velocity.png")
         self.say("joint_attention", "recording an episode")
@@ -407,7 +427,7 @@ class Development:
             self.config.seed,
             config=config,
         )
-        return result["metrics"]
+        return result["metrics"] | ({"nodes": result["nodes"]} if self.config.processes else {})
 
     def _peers(self) -> dict:
         """The thesis's forward model beside its peers (`nico experiment peers`' first family), all learning

@@ -22,6 +22,14 @@ def dispatch_pending(bus: Bus) -> None:
             pass
 
 
+def wait(bus: Bus, seconds: float) -> None:
+    """Handles one message on ``bus`` if one comes within ``seconds``."""
+    if isinstance(bus, runtime.LcmBus):
+        bus.handle(max(1, round(seconds * 1000)))
+    else:
+        bus.handle_timeout(max(1, round(seconds * 1000)))
+
+
 def tick_message(utime: int) -> bytes:
     """A ``tick_t`` at ``utime`` [us]: one step of a lock-step node (NICO_TICK)."""
     msg = nico_lcm.tick_t()

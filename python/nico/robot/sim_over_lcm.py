@@ -2,7 +2,7 @@
 calibration nico-sim reports, and what only a simulator offers beyond the robot's own messages — its scene's
 bodies moved (NICO_SCENE_COMMAND), stereo pairs of its newest state on request (NICO_STEREO_REQUEST, answered
 on NICO_STEREO) and the true hand and shoulder for scoring (NICO_TRUTH_HAND, NICO_TRUTH_SHOULDER). nico-sim
-runs with ``--calibrate --stereo-on-request --truth``. The same calls as ``SimSenses`` (nico.robot.sim_senses)
+runs with ``--calibrate --images-on-request --truth``. The same calls as ``SimSenses`` (nico.robot.sim_senses)
 on the in-process simulator, so a skill runs unchanged on either."""
 
 from __future__ import annotations
@@ -34,53 +34,86 @@ def image_array(image: nico_lcm.image_t) -> np.ndarray:
     return data.reshape(image.height, image.width, 3)
 
 
+class _Inbox:
+    """The newest of what nico-sim publishes, as the handlers leave it (they hold this, not the client: a
+    cycle through an LCM subscription can crash Python's garbage collector, see PointingEvents)."""
+
+    def __init__(self, sites: dict[str, str]):
+        self.utime = 0  # the newest joint state's [us]
+        self.clocked = False  # its simulated time has come (NICO_SIM_CLOCK follows each state)
+        self.sim_utime = 0  # [us of simulated time]
+        self.pair: nico_lcm.stereo_image_t | None = None
+        self.truth: dict[str, nico_lcm.point3_t] = {}  # site -> its newest true position
+        self.calibration: bytes | None = None
+        self.sites = sites  # channel -> site
+
+    def subscribe(self, lc: lcm.LCM) -> None:
+        def on_state(_c: str, data: bytes) -> None:
+            self.utime, self.clocked = max(self.utime, nico_lcm.joint_state_t.decode(data).utime), False
+
+        def on_clock(_c: str, data: bytes) -> None:
+            self.sim_utime, self.clocked = nico_lcm.tick_t.decode(data).utime, True
+
+        def on_pair(_c: str, data: bytes) -> None:
+            self.pair = nico_lcm.stereo_image_t.decode(data)
+
+        def on_truth(channel: str, data: bytes) -> None:
+            self.truth[self.sites[channel]] = nico_lcm.point3_t.decode(data)
+
+        def on_calibration(_c: str, data: bytes) -> None:
+            self.calibration = data
+
+        lc.subscribe(runtime.JOINT_STATE_CHANNEL, on_state)
+        lc.subscribe(runtime.SIM_CLOCK_CHANNEL, on_clock)
+        lc.subscribe(runtime.STEREO_CHANNEL, on_pair)
+        for channel in self.sites:
+            lc.subscribe(channel, on_truth)
+        lc.subscribe(runtime.JOINT_CALIBRATION_STATE_CHANNEL, on_calibration)
+
+
 class SimOverLcm:
-    """The simulated robot of a nico-sim at ``url``: ``robot`` is commanded and read over LCM; the other calls
-    reach the simulator. Every robot tick waits until this client has the state the driver took, so that
-    images, truth and stamps are of that state."""
+    """The simulated robot of a nico-sim at ``url`` in its ``scene`` (a role): ``robot`` is commanded and read
+    over LCM; the other calls reach the simulator. Every robot tick waits until this client has the state the
+    driver took and its simulated time, so that images, truth and stamps are of that state."""
 
     def __init__(
         self,
         url: str,
         description: RobotDescription = NICO,
+        scene: str = "reach",
         connect_timeout: float = 10.0,
         answer_timeout: float = 2.0,
     ):
         self.description, self.url = description, url
         self.answer_timeout = answer_timeout
         self.lc = lcm.LCM(url)
-        self.utime = 0  #: the newest joint state's utime [us]: nico-sim's clock
-        self._pair: nico_lcm.stereo_image_t | None = None
-        #: the newest true positions by site (NICO_TRUTH_HAND, NICO_TRUTH_SHOULDER)
-        self._truth: dict[str, nico_lcm.point3_t] = {}
-        truth = {description.hand_site: runtime.TRUTH_HAND_CHANNEL}
-        truth[description.shoulder_site] = runtime.TRUTH_SHOULDER_CHANNEL
-        self._calibration: bytes | None = None
-        self.lc.subscribe(runtime.JOINT_STATE_CHANNEL, self._on_state)
-        self.lc.subscribe(runtime.STEREO_CHANNEL, self._on_pair)
-        for site, channel in truth.items():
-            self.lc.subscribe(channel, lambda _c, data, site=site: self._on_truth(site, data))
-        self.lc.subscribe(runtime.JOINT_CALIBRATION_STATE_CHANNEL, self._on_calibration)
+        sites = {runtime.TRUTH_HAND_CHANNEL: description.hand_site}
+        sites[runtime.TRUTH_SHOULDER_CHANNEL] = description.shoulder_site
+        inbox = self._inbox = _Inbox(sites)
+        inbox.subscribe(self.lc)
         self.robot = Robot.over_lcm(url, connect_timeout, answer_timeout, description)
-        self._wait(lambda: self._calibration is not None, connect_timeout, "its calibration (--calibrate)")
-        self.robot.calibration = runtime.calibration_from_message(self._calibration)
+        self._wait(lambda: inbox.calibration is not None, connect_timeout, "its calibration (--calibrate)")
+        self.robot.calibration = runtime.calibration_from_message(inbox.calibration)
         self._synced = 0
         self.robot.tick_hooks.insert(0, self._sync)
         #: The model the simulator runs, for what does not change: joint ranges, the head's geometry.
-        self.world = sim.World(description.scene("reach"))
+        self.world = sim.World(description.scene(scene))
 
-    # ---- handlers -------------------------------------------------------------------------------------
-    def _on_state(self, _channel: str, data: bytes) -> None:
-        self.utime = max(self.utime, nico_lcm.joint_state_t.decode(data).utime)
+    @property
+    def utime(self) -> int:
+        """The newest joint state's utime [us]: nico-sim's real-time clock, which messages are stamped by."""
+        return self._inbox.utime
 
-    def _on_pair(self, _channel: str, data: bytes) -> None:
-        self._pair = nico_lcm.stereo_image_t.decode(data)
+    @property
+    def sim_utime(self) -> int:
+        """The simulated time of that state [us since power-on] (NICO_SIM_CLOCK): unlike ``utime`` it does not
+        run on while nico-sim renders."""
+        return self._inbox.sim_utime
 
-    def _on_truth(self, site: str, data: bytes) -> None:
-        self._truth[site] = nico_lcm.point3_t.decode(data)
-
-    def _on_calibration(self, _channel: str, data: bytes) -> None:
-        self._calibration = data
+    @property
+    def sim_time(self) -> float:
+        """The same [s]."""
+        return self._inbox.sim_utime / 1e6
 
     def _wait(self, done: Callable[[], bool], seconds: float, what: str) -> None:
         end = time.monotonic() + seconds
@@ -90,33 +123,43 @@ class SimOverLcm:
             self.lc.handle_timeout(10)
 
     def _sync(self) -> None:
-        """After a robot tick: every message so far taken in, at least a state newer than the last tick's."""
-        self._wait(lambda: self.utime > self._synced, self.answer_timeout, "joint state")
+        """After a robot tick: every message so far taken in, at least a state newer than the last tick's and
+        its simulated time."""
+        inbox, synced = self._inbox, self._synced
+        self._wait(lambda: inbox.utime > synced and inbox.clocked, self.answer_timeout, "joint state")
         dispatch_pending(self.lc)
-        self._synced = self.utime
+        self._synced = inbox.utime
 
     # ---- the simulator ----------------------------------------------------------------------------------
     def stereo(self, width: int) -> tuple[np.ndarray, np.ndarray]:
         """The left and right peripheral images of the newest state, ``width`` wide (4:3)."""
         request = nico_lcm.stereo_request_t()
         request.utime, request.width, request.height = self.utime, width, width * 3 // 4
-        self._pair = None
+        inbox = self._inbox
+        inbox.pair = None
         self.lc.publish(runtime.STEREO_REQUEST_CHANNEL, request.encode())
 
         def answered() -> bool:
-            return (
-                self._pair is not None and self._pair.left.width == width and self._pair.utime >= self.utime
-            )
+            pair = inbox.pair
+            return pair is not None and pair.left.width == width and pair.utime >= inbox.utime
 
-        self._wait(answered, self.answer_timeout, f"stereo pair at {width} px (--stereo-on-request)")
-        return image_array(self._pair.left), image_array(self._pair.right)
+        self._wait(answered, self.answer_timeout, f"stereo pair at {width} px (--images-on-request)")
+        return image_array(inbox.pair.left), image_array(inbox.pair.right)
 
-    def place(self, body: str, position_m: np.ndarray) -> None:
-        """Moves the scene's mocap ``body`` to ``position_m`` [m, world], upright."""
+    def request_image(self, camera: str, width: int, utime: int) -> None:
+        """Asks for ``camera``'s image of the newest state, ``width`` wide (4:3), stamped ``utime``; it comes
+        on NICO_CAMERA to whoever listens (the head-pose node)."""
+        request = nico_lcm.camera_request_t()
+        request.utime, request.camera, request.width, request.height = utime, camera, width, width * 3 // 4
+        self.lc.publish(runtime.CAMERA_REQUEST_CHANNEL, request.encode())
+
+    def place(self, body: str, position_m: np.ndarray, quaternion=(1.0, 0.0, 0.0, 0.0)) -> None:
+        """Moves the scene's mocap ``body`` to ``position_m`` [m, world], at ``quaternion`` (w, x, y, z;
+        default upright)."""
         command = nico_lcm.scene_command_t()
         command.utime, command.body = self.utime, body
         command.position = [float(v) for v in position_m]
-        command.quaternion = [1.0, 0.0, 0.0, 0.0]
+        command.quaternion = [float(v) for v in quaternion]
         self.lc.publish(runtime.SCENE_COMMAND_CHANNEL, command.encode())
 
     def hand_m(self) -> np.ndarray:
@@ -127,9 +170,10 @@ class SimOverLcm:
         """A site's true position now [m, world]: the hand's or the shoulder's (nico-sim publishes those)."""
         if site not in (self.description.hand_site, self.description.shoulder_site):
             raise ValueError(f"nico-sim tells the truth of the hand and the shoulder only, not of '{site}'")
+        truth, inbox = self._inbox.truth, self._inbox
 
         def told() -> bool:
-            return site in self._truth and self._truth[site].utime >= self.utime
+            return site in truth and truth[site].utime >= inbox.utime
 
         self._wait(told, self.answer_timeout, f"true position of '{site}' (--truth)")
-        return np.asarray(self._truth[site].position, float)
+        return np.asarray(truth[site].position, float)

@@ -26,9 +26,24 @@ class SimSenses:
         left, right = (self.renderer.render(c, width, vision.height_of(width)) for c in cameras)
         return left, right
 
-    def place(self, body: str, position_m: np.ndarray) -> None:
-        """Moves the scene's mocap ``body`` to ``position_m`` [m, world]."""
-        self.robot.sim.scene.set_position(body, np.asarray(position_m, float))
+    @property
+    def sim_time(self) -> float:
+        """The simulated time [s]."""
+        return self.robot.sim.time
+
+    @property
+    def sim_utime(self) -> int:
+        """The robot's clock now [us] (Robot.utime): the simulated time, as its messages are stamped."""
+        return self.robot.utime
+
+    def place(self, body: str, position_m: np.ndarray, quaternion: np.ndarray | None = None) -> None:
+        """Moves the scene's mocap ``body`` to ``position_m`` [m, world], at ``quaternion`` (w, x, y, z) if
+        given."""
+        position = np.asarray(position_m, float)
+        if quaternion is None:
+            self.robot.sim.scene.set_position(body, position)
+        else:
+            self.robot.sim.scene.set_pose(body, position, np.asarray(quaternion, float))
 
     def hand_m(self) -> np.ndarray:
         """The true hand now [m, world]."""

@@ -123,17 +123,18 @@ class ProcessReachNode(_Link):
 
     def __init__(self, world: SimOverLcm, pointing: bool = False):
         self.world, self.bus, self.pointing = world, world.lc, pointing
-        self._status: nico_lcm.reach_status_t | None = None
-        self._command: nico_lcm.joint_command_t | None = None
         self._last_command = np.zeros(0)
-        self.bus.subscribe(runtime.REACH_STATUS_CHANNEL, self._on_status)
-        self.bus.subscribe(runtime.JOINT_COMMAND_CHANNEL, self._on_command)
-
-    def _on_status(self, _channel: str, data: bytes) -> None:
-        self._status = nico_lcm.reach_status_t.decode(data)
-
-    def _on_command(self, _channel: str, data: bytes) -> None:
-        self._command = nico_lcm.joint_command_t.decode(data)
+        # the newest of each; the handlers hold this dict, not self (see SimOverLcm's inbox)
+        newest: dict[str, object] = {"status": None, "command": None}
+        self._newest = newest
+        self.bus.subscribe(
+            runtime.REACH_STATUS_CHANNEL,
+            lambda _c, d: newest.update(status=nico_lcm.reach_status_t.decode(d)),
+        )
+        self.bus.subscribe(
+            runtime.JOINT_COMMAND_CHANNEL,
+            lambda _c, d: newest.update(command=nico_lcm.joint_command_t.decode(d)),
+        )
 
     @property
     def utime(self) -> int:
@@ -149,20 +150,20 @@ class ProcessReachNode(_Link):
 
     def step(self, hand: np.ndarray | None) -> StatusTick:
         """nico-reach's tick on the newest state, from its status (and command) of that tick."""
-        utime = self.utime
-        self._status = None
+        utime, newest = self.utime, self._newest
+        newest["status"] = None
         self.publish_tick(hand)
         end = time.monotonic() + self.world.answer_timeout
-        while self._status is None or self._status.utime != utime:
+        while newest["status"] is None or newest["status"].utime != utime:
             if time.monotonic() > end:
                 raise NoAnswerError(
                     f"nico-reach on {self.world.url}: no reach status for the tick at {utime} us"
                 )
             self.bus.handle_timeout(10)
-        moved = self._command is not None and self._command.utime == utime
+        command, s = newest["command"], newest["status"]
+        moved = command is not None and command.utime == utime
         if moved:
-            self._last_command = np.degrees(self._command.position)
-        s = self._status
+            self._last_command = np.degrees(command.position)
         return StatusTick(
             state=STATUS_STATES[s.state],
             moved=moved,

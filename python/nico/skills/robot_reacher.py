@@ -12,7 +12,7 @@ the gyro's integral over the turn (the C++ HeadCompensator). Scored by the true 
 On a lock-step robot (nico.robot.transport) the controller runs inside nico-reach's node on the robot's bus,
 driven by messages alone (nico.skills.reach_node_link), as ``nico-reach --lockstep`` would be, so that a
 recording of the bus replays (see reach_args). ``RobotReacher.over_lcm`` reaches the same way with a nico-sim
-and a nico-reach that are processes of their own (nico.experiments.reach_processes starts them).
+and a nico-reach that are processes of their own (nico.experiments.robot_processes starts them).
 """
 
 from __future__ import annotations

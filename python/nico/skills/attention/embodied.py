@@ -13,7 +13,10 @@ The robot and its learner speak over the robot's bus (``Robot.bus``; with the di
 in-process ``memq://`` one): the head-pose node (``head_pose_node``) publishes every foveal frame's estimate
 on ``NICO_HEAD_POSE``, stamped with the frame's time on the robot's clock, and the pointing events go out on
 ``NICO_POINTING`` on the same clock. The learner's episodes are made of what it receives
-(``received_frames``): the caregiver's head trajectory, timed from the completion received.
+(``received_frames``): the caregiver's head trajectory, timed from the completion received. Made on a
+nico-sim of another process (``EmbodiedRobot(..., world=SimOverLcm(...))``, nico.experiments.
+attention_processes), the same robot speaks over that LCM: nico-sim renders the frames on request, a head-pose
+node of another process estimates them, and the stamps are nico-sim's simulated clock.
 
 The caregiver's response depends on where the arm ends, so it is drawn when the point completes and the
 frames of the arm's movement are rendered then (stamped with their ticks' times), from where the camera has
@@ -43,8 +46,6 @@ from nico._core import sim
 from nico.body.frames import BodyFrames, transform
 from nico.body.kinematics import (
     ARM_JOINTS,
-    HAND_SITE,
-    PERIPHERAL_CAMERAS,
     SHOULDER_SITE,
     ArmKinematics,
 )
@@ -55,9 +56,11 @@ from nico.core.robot_description import NICO
 from nico.robot import pointing_events
 from nico.robot.handle import Robot
 from nico.robot.pointing_events import PointingEvents
-from nico.skills.attention.caregiver import OBJECTS_MM, SUBJECTS, Caregiver
+from nico.robot.sim_over_lcm import SimOverLcm
+from nico.robot.sim_senses import SimSenses
+from nico.skills.attention.caregiver import OBJECTS_MM, REFERENCE_POSE, SUBJECTS, Caregiver
 from nico.skills.attention.head_pose import CAMERA as FACE_CAMERA
-from nico.skills.attention.head_pose import HeadPoseCamera, angle_deg
+from nico.skills.attention.head_pose import HEAD_BODY, HeadPoseCamera, angle_deg
 from nico.skills.attention.head_pose_node import HeadPoseNode
 from nico.skills.attention.protocols import (
     OBJECT_NAMES,
@@ -120,12 +123,11 @@ class EmbodiedRobot:
         attention: AttentionConfig | None = None,
         config: EmbodiedConfig | None = None,
         seed: int = 0,
+        world: SimOverLcm | None = None,
     ):
         self.net = net
         self.attention = attention or AttentionConfig()
         self.config = config or EmbodiedConfig()
-        self.robot = Robot.simulated(SCENE, seed)
-        self.robot.calibrate()
         self.rng = np.random.default_rng(seed + 40_000)  # the eye-cue estimator's noise
         self.arm = ArmKinematics(
             SCENE, keyframe=NICO.babble_keyframe
@@ -133,40 +135,47 @@ class EmbodiedRobot:
         self.frames = BodyFrames(SCENE)
         self.familiar = familiar_place(net)
         w = self.config.face_width
-        view = self.config.caregiver_view
-        self.camera = HeadPoseCamera(w, vision.height_of(w), SCENE, self.robot.sim, view)
-        # the peripheral pair sees the whole scene
-        self.eyes = sim.CameraRenderer(self.robot.sim.world) if view else self.camera.renderer
+        if world is None:
+            self.robot = Robot.simulated(SCENE, seed)
+            self.robot.calibrate()
+            self.senses: SimSenses | SimOverLcm = SimSenses(self.robot)
+            view = self.config.caregiver_view
+            self.camera = HeadPoseCamera(w, vision.height_of(w), SCENE, self.robot.sim, view)
+            # on the robot's bus; with the direct transport, on an in-process one of the events' own
+            self.events = PointingEvents(bus=self.robot.bus)
+            self.node: HeadPoseNode | None = HeadPoseNode(self.camera, self.events.bus)
+        else:  # nico-sim renders the frames, a head-pose node of another process estimates them
+            self.robot, self.senses = world.robot, world
+            self.camera = HeadPoseCamera(w, vision.height_of(w), SCENE)  # for her head's geometry alone
+            self.events = PointingEvents(bus=world.lc)
+            self.node = None
         t = self.config.table_width
         colours = vision.object_colours_from_model([scene_path(SCENE)])
         self.table = vision.StereoPipeline(vision.robot_rig(t, self.config.camera_yaml), colours)
-        # on the robot's bus; with the direct transport, on an in-process one of the events' own
-        self.events = PointingEvents(bus=self.robot.bus)
-        self.node = HeadPoseNode(self.camera, self.events.bus)
-        self.received = ReceivedFrames(self.events)  #: the learner's side of the bus
+        self.received = ReceivedFrames(self.events, self._score)  #: the learner's side of the bus
         self.episodes = 0
         self.seen: dict[str, np.ndarray] = {}  #: where it saw the objects last [mm, Fig. 6.5 frame]
         self.face_errors: list[float] = []  #: per rendered frame: estimated vs true head direction [deg]
         self.face_missed = 0  #: frames whose facial features were not all found
-        self._last_pose = None
+        self._true: dict[int, np.ndarray] = {}  # frame stamp -> the head's true direction, until it is scored
+        self._asked = 0  # frames rendered since the last take
         self._home_posture = head_posture(NICO.power_on_keyframe)
         self._look_posture = head_posture(NICO.look_keyframe)
         self.robot.command_positions(self._home_posture | dict(zip(ARM_JOINTS, NICO.arm_rest, strict=True)))
         self.robot.tick(20)
 
     @property
-    def head_estimate(self) -> np.ndarray | None:
-        """The caregiver's head direction as last estimated from the foveal image (eye frame), or None."""
-        return self._last_pose
+    def time_s(self) -> float:
+        return self.senses.sim_time
 
     @property
-    def time_s(self) -> float:
-        return self.robot.sim.time
+    def clock_utime(self) -> int:
+        """The robot's clock now [us]: what the learner's messages are stamped with (the simulated time)."""
+        return self.senses.sim_utime
 
     @property
     def clock_s(self) -> float:
-        """The robot's clock now [s]: what its messages are stamped with (``Robot.utime``)."""
-        return self.robot.utime / 1e6
+        return self.clock_utime / 1e6
 
     def look(self, posture: dict[str, float], seconds: float) -> None:
         self.robot.command_positions(posture)
@@ -175,8 +184,7 @@ class EmbodiedRobot:
     def locate_objects(self) -> dict[str, np.ndarray]:
         """The objects the peripheral pair sees now, in the Fig. 6.5 frame [mm] (through the neck's model at
         the encoders' angles)."""
-        t = self.config.table_width
-        left, right = (self.eyes.render(c, t, vision.height_of(t)) for c in PERIPHERAL_CAMERAS)
+        left, right = self.senses.stereo(self.config.table_width)
         to_home = self.frames.home_from_eye_at(self.robot.joint_names, self.robot.joint_positions())
         seen = {}
         for name in OBJECT_NAMES:
@@ -240,10 +248,8 @@ class EmbodiedRobot:
     def arm_line(self) -> tuple[str, dict[str, float]]:
         """What a person watching the arm sees: the object its true line (shoulder -> hand) passes closest to,
         and the angle [deg] between that line and the line to each object."""
-        truth, frame = self.robot.sim.truth, self.camera.eye_from_world
-        shoulder, hand = (
-            frame[:3, :3] @ truth.site_position(s) + frame[:3, 3] for s in (SHOULDER_SITE, HAND_SITE)
-        )
+        frame, true = self.camera.eye_from_world, (self.senses.site_m(SHOULDER_SITE), self.senses.hand_m())
+        shoulder, hand = (frame[:3, :3] @ p + frame[:3, 3] for p in true)
         angles = {o: float(control.pointing_angle(shoulder, hand, p)) for o, p in OBJECTS_MM.items()}
         return min(angles, key=angles.get), angles
 
@@ -252,18 +258,36 @@ class EmbodiedRobot:
         rest = dict(zip(ARM_JOINTS, NICO.arm_rest, strict=True))
         self.look(rest | {TRUNK: 0.0, PAN: self._home_posture[PAN]}, self.attention.retract_s)
 
+    def turn_caregiver(self, direction: np.ndarray) -> np.ndarray:
+        """The caregiver's head turned to face ``direction`` (eye frame); returns where it truly faces."""
+        position, quaternion = self.camera.head_pose(direction)
+        self.senses.place(HEAD_BODY, position, quaternion)
+        return self.camera.facing_direction(quaternion)
+
     def watch(self, direction: np.ndarray, utime: int) -> None:
         """The caregiver's head turned to ``direction`` in the frame of ``utime`` [us, the robot's clock]:
         rendered, estimated and published by the head-pose node, the camera where the body model puts it at
-        the encoders' angles; the estimate scored against the truth."""
-        self.camera.set_head(direction)
+        the encoders' angles (over LCM: nico-sim renders it, the node in another process estimates it)."""
+        self._true[utime] = self.turn_caregiver(direction)
+        self._asked += 1
+        if self.node is None:
+            self.senses.request_image(FACE_CAMERA, self.config.face_width, utime)
+            return
         camera = self.frames.camera_pose_at(FACE_CAMERA, self.robot.joint_names, self.robot.joint_positions())
-        pose = self.node.frame(utime, camera)
-        if pose.found:
-            self._last_pose = np.asarray(pose.direction)
-            self.face_errors.append(angle_deg(self._last_pose, self.camera.true_direction()))
-        else:
+        self.node.frame(utime, camera)
+
+    def _score(self, utime: int, direction: np.ndarray | None) -> None:
+        """A frame's estimate as the learner received it, against the head's true direction."""
+        truth = self._true.pop(utime)
+        if direction is None:
             self.face_missed += 1
+        else:
+            self.face_errors.append(angle_deg(direction, truth))
+
+    def _frames(self) -> int:
+        """The frames rendered since the last take (the learner waits for their estimates)."""
+        asked, self._asked = self._asked, 0
+        return asked
 
     def _eyes(self, gaze: np.ndarray) -> np.ndarray:
         return noisy(gaze, self.attention.eye_noise_deg, self.rng)
@@ -280,7 +304,7 @@ class EmbodiedRobot:
         name = f"obj_{target}"
         self.events.publish(pointing_events.START, number, name, seen[target], self.clock_s)
         moving: list[tuple[float, int]] = []  # the point's ticks: (simulated time [s], robot's clock [us])
-        record = self.point(target, seen[target], lambda: moving.append((self.time_s, self.robot.utime)))
+        record = self.point(target, seen[target], lambda: moving.append((self.time_s, self.clock_utime)))
         completion = self.time_s
         self.events.publish(pointing_events.COMPLETE, number, name, seen[target], self.clock_s)
         response = caregiver.respond(record.indicated, record.duration_s)
@@ -291,11 +315,11 @@ class EmbodiedRobot:
         for _ in range(round(hold * a.frame_rate)):
             self.robot.tick()
             times.append(self.time_s - completion)
-            self.watch(response.head(times[-1])[0], self.robot.utime)
+            self.watch(response.head(times[-1])[0], self.clock_utime)
         self.events.publish(pointing_events.RETRACT, number, name, seen[target], self.clock_s)
         self.retract()
-        self.camera.set_head(np.array([0.0, 0.0, -1.0]))
-        frame_times, head = self.received.since_completion(number)
+        self.turn_caregiver(REFERENCE_POSE)
+        frame_times, head = self.received.since_completion(number, self._frames())
         episode = Episode(
             caregiver.subject.name,
             target,
@@ -318,8 +342,8 @@ class EmbodiedRobot:
         times = np.arange(0.0, response.settle_s + response.dwell_s, 1.0 / a.frame_rate)
         for t in times:
             self.robot.tick()
-            self.watch(response.head(t)[0], self.robot.utime)
-        frame_times, head = self.received.since_first()
+            self.watch(response.head(t)[0], self.clock_utime)
+        frame_times, head = self.received.since_first(self._frames())
         episode = Episode(
             caregiver.subject.name,
             "",
@@ -340,7 +364,7 @@ class EmbodiedRobot:
         record = self.point(answer, self.seen[answer])
         self.robot.tick(5)
         self.retract()
-        self.camera.set_head(np.array([0.0, 0.0, -1.0]))
+        self.turn_caregiver(REFERENCE_POSE)
         return record
 
 
@@ -361,12 +385,14 @@ def session(
     attention: AttentionConfig | None = None,
     config: EmbodiedConfig | None = None,
     progress: Callable[[str, int, int], None] = lambda what, done, total: None,
+    robot: EmbodiedRobot | None = None,
 ) -> dict:
     """``train`` learning episodes shared equally among the caregivers ``subjects`` (in turn), the learner,
     then ``test`` evaluation trials with ``test_subjects`` (default the same): a caregiver looks at an object,
     the robot answers by pointing. One subject: §6.3.2's same-subject protocol; another test subject: across
-    subjects; all five for both: mixed. Returns the metrics and the learning episodes."""
-    robot = EmbodiedRobot(net, attention, config, seed)
+    subjects; all five for both: mixed. ``robot``: the robot it runs on (default: a new in-process one of
+    ``seed``). Returns the metrics and the learning episodes."""
+    robot = robot or EmbodiedRobot(net, attention, config, seed)
     a = robot.attention
     rng = np.random.default_rng(seed + 10_000)
     teachers = [Caregiver(SUBJECTS[s], seed + i) for i, s in enumerate(subjects)]

@@ -167,19 +167,25 @@ class HeadPoseCamera:
     def _world_from_eye(self) -> np.ndarray:
         return self.eye_from_world[:3, :3].T / 1000.0
 
-    def set_head(self, direction: np.ndarray) -> None:
-        """Turns the caregiver's head about its centre to face ``direction`` (eye frame), without roll."""
+    def head_pose(self, direction: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The caregiver's head turned about its centre to face ``direction`` (eye frame), without roll: its
+        position [m, world] and orientation (w, x, y, z)."""
         facing = self._world_from_eye() @ unit(direction)
         world_axes = np.column_stack([facing, *_level_completion(facing)])
         head_axes = np.column_stack([self.facing, *_level_completion(self.facing)])
-        self.simulator.scene.set_pose(
-            HEAD_BODY, self.head_position, matrix_quaternion(world_axes @ head_axes.T)
-        )
+        return self.head_position, matrix_quaternion(world_axes @ head_axes.T)
+
+    def set_head(self, direction: np.ndarray) -> None:
+        """Turns the caregiver's head in the simulator to face ``direction`` (``head_pose``)."""
+        self.simulator.scene.set_pose(HEAD_BODY, *self.head_pose(direction))
+
+    def facing_direction(self, quaternion: np.ndarray) -> np.ndarray:
+        """The facing direction in the eye frame of the head at orientation ``quaternion`` (w, x, y, z)."""
+        return self._world_from_eye().T @ quaternion_matrix(quaternion) @ self.facing
 
     def true_direction(self) -> np.ndarray:
         """The head's true facing direction in the eye frame (simulator truth, for evaluation)."""
-        rotation = quaternion_matrix(self.simulator.truth.caregiver_head().quaternion)
-        return self._world_from_eye().T @ rotation @ self.facing
+        return self.facing_direction(self.simulator.truth.caregiver_head().quaternion)
 
     def render(self, width: int | None = None, height: int | None = None) -> np.ndarray:
         """The foveal image now (at the camera's size unless given); the caregiver's view first takes the

@@ -4,10 +4,12 @@ the head's trajectory from what it receives."""
 
 from __future__ import annotations
 
+import time
+
 import nico_lcm
 import numpy as np
 
-from nico.robot.message_bus import Bus, dispatch_pending
+from nico.robot.message_bus import Bus, dispatch_pending, wait
 
 CHANNEL = "NICO_HEAD_POSE"
 
@@ -39,7 +41,13 @@ class HeadPoseStream:
         dispatch_pending(self.bus)
         self.received.clear()
 
-    def take(self) -> list[tuple[int, np.ndarray | None]]:
-        """Every pose received since ``clear`` (after handling the pending ones), in arrival order."""
+    def take(self, count: int = 0, timeout_s: float = 5.0) -> list[tuple[int, np.ndarray | None]]:
+        """Every pose received since ``clear`` (after handling the pending ones), in arrival order; first,
+        until ``count`` have come: TimeoutError if they do not within ``timeout_s``."""
         dispatch_pending(self.bus)
+        end = time.monotonic() + timeout_s
+        while len(self.received) < count:
+            if time.monotonic() > end:
+                raise TimeoutError(f"{CHANNEL}: {len(self.received)} of {count} head poses came")
+            wait(self.bus, 0.01)
         return list(self.received)

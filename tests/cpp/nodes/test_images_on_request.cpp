@@ -21,7 +21,7 @@ struct Rig {
   sim::Simulator s{kScene};
   runtime::LcmBus bus{"memq://"};
   nodes::SimNode node{s, bus};
-  nodes::StereoOnRequest requests{s, bus, [this] { return node.state_utime(); }};
+  nodes::ImagesOnRequest requests{s, bus, [this] { return node.state_utime(); }};
   std::vector<nico_lcm::stereo_image_t> pairs;
 
   Rig() {
@@ -43,7 +43,7 @@ struct Rig {
 
 }  // namespace
 
-TEST(StereoOnRequest, AnswersEachRequestWithAPairOfTheNewestStateAtItsSize) {
+TEST(ImagesOnRequest, AnswersEachRequestWithAPairOfTheNewestStateAtItsSize) {
   Rig r;
   r.node.tick(1'000'000);
   r.node.tick(1'100'000);
@@ -63,7 +63,7 @@ TEST(StereoOnRequest, AnswersEachRequestWithAPairOfTheNewestStateAtItsSize) {
   EXPECT_GT(r.requests.render_seconds(), 0.0);
 }
 
-TEST(StereoOnRequest, RejectsAnUnsupportedSizeOrAMalformedRequestAndGoesOn) {
+TEST(ImagesOnRequest, RejectsAnUnsupportedSizeOrAMalformedRequestAndGoesOn) {
   Rig r;
   r.node.tick(1'000'000);
   r.request(123, 45);
