@@ -4,7 +4,8 @@ lcm_processes.run_probe).
 `python processes_probe.py TMP_DIR MODEL MODE COUNT SPEED` on a readied in-process lock-step robot, then with
 nico-sim (at --speed SPEED) and nico-reach as processes (robot_processes): MODE reach reaches for COUNT
 targets (robot_reach.targets), point points at COUNT out-of-reach ones (point_on_robot), kill reaches with
-nico-reach killed (SIGKILL) after the first reach and reports how the run ended; attend runs a joint-attention
+nico-reach killed (SIGKILL) after the first reach and reports how the run ended, interrupt the same with
+Ctrl-C (SIGINT to the probe) instead; attend runs a joint-attention
 session of COUNT episodes, four in five of them learning (embodied.session), in process and with nico-sim and
 the head-pose node as processes (attention_processes). Prints one JSON line.
 """
@@ -34,6 +35,24 @@ def children(pattern: str) -> list[int]:
             if cmdline.exists() and pattern in cmdline.read_bytes().decode(errors="replace"):
                 pids.append(int(pid))
     return pids
+
+
+def interrupted(model: str, targets: np.ndarray, options: node_processes.ProcessOptions) -> dict:
+    """Ctrl-C (SIGINT to this process) during the second reach: how the run ends, and whether the nodes that
+    ran during it are still there."""
+    nodes: list[int] = []
+
+    def interrupt(k: int) -> None:
+        if k == 1:
+            nodes.extend(children("nico"))
+            os.kill(os.getpid(), signal.SIGINT)
+
+    try:
+        robot_processes.reaches(model, targets, BABBLING, CONFIG, options, interrupt)
+    except KeyboardInterrupt:
+        alive = [pid for pid in nodes if Path(f"/proc/{pid}").exists()]
+        return {"interrupted": True, "nodes": len(nodes), "alive": alive, "left": children("nico")}
+    return {"interrupted": False}
 
 
 def killed(model: str, targets: np.ndarray, options: node_processes.ProcessOptions) -> dict:
@@ -69,8 +88,8 @@ def main(tmp: Path, model: str, mode: str, count: int, speed: float) -> None:
         )
         return
     targets = robot_reach.targets(count, 4)
-    if mode == "kill":
-        emit(killed(model, targets, options))
+    if mode in ("kill", "interrupt"):
+        emit((killed if mode == "kill" else interrupted)(model, targets, options))
         return
     reacher = RobotReacher(ready_robot(BABBLING), Rbfn.load(model), CONFIG)
     if mode == "reach":

@@ -76,3 +76,10 @@ def test_a_node_that_dies_ends_the_run_naming_it_and_stops_the_others(tmp_path, 
     result = run_probe("processes_probe.py", tmp_path, model_file, "kill", 3, SPEED, timeout=120)
     assert result["died"] is not None and "node 'reach' killed by SIGKILL" in result["died"], result
     assert result["left"] == []
+
+
+@needs_namespace
+def test_ctrl_c_stops_every_node_of_the_run(tmp_path, model_file):
+    result = run_probe("processes_probe.py", tmp_path, model_file, "interrupt", 3, SPEED, timeout=120)
+    assert result["interrupted"] and result["nodes"] == 2, result  # nico-sim and nico-reach ran
+    assert result["alive"] == [] and result["left"] == []

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <nico_lcm/camera_request_t.hpp>
+#include <nico_lcm/image_t.hpp>
 #include <nico_lcm/stereo_image_t.hpp>
 #include <nico_lcm/stereo_request_t.hpp>
 #include <vector>
@@ -23,11 +25,29 @@ struct Rig {
   nodes::SimNode node{s, bus};
   nodes::ImagesOnRequest requests{s, bus, [this] { return node.state_utime(); }};
   std::vector<nico_lcm::stereo_image_t> pairs;
+  std::vector<nico_lcm::image_t> images;
 
   Rig() {
     bus.subscribe(runtime::kStereoChannel, [this](const std::string&, const std::vector<uint8_t>& b) {
       pairs.push_back(runtime::decode_message<nico_lcm::stereo_image_t>(b.data(), b.size()));
     });
+    bus.subscribe(runtime::kCameraChannel, [this](const std::string&, const std::vector<uint8_t>& b) {
+      images.push_back(runtime::decode_message<nico_lcm::image_t>(b.data(), b.size()));
+    });
+  }
+  void drain() {
+    while (bus.handle(0)) {
+    }
+  }
+  void request_camera(const std::string& camera, int64_t utime) {
+    nico_lcm::camera_request_t r;
+    r.utime = utime;
+    r.camera = camera;
+    r.width = 160;
+    r.height = 120;
+    const auto bytes = runtime::encode_message(r);
+    bus.publish(runtime::kCameraRequestChannel, bytes.data(), bytes.size());
+    drain();
   }
   void request(int width, int height) {
     nico_lcm::stereo_request_t r;
@@ -61,6 +81,25 @@ TEST(ImagesOnRequest, AnswersEachRequestWithAPairOfTheNewestStateAtItsSize) {
   EXPECT_EQ(pair.right.data, right);
   EXPECT_EQ(r.requests.published(), 1);
   EXPECT_GT(r.requests.render_seconds(), 0.0);
+}
+
+TEST(ImagesOnRequest, AnswersACameraRequestWithThatCamerasImageStampedAsAsked) {
+  Rig r;
+  r.node.tick(1'000'000);
+  r.request_camera("left_eye_foveal", 42);
+  ASSERT_EQ(r.images.size(), 1u);
+  const auto& image = r.images.back();
+  EXPECT_EQ(image.utime, 42) << "the frame's stamp as the asker keeps it";
+  EXPECT_EQ(image.camera_name, "left_eye_foveal");
+  EXPECT_EQ(image.width, 160);
+  sim::CameraRenderer renderer(r.s.world());
+  std::vector<uint8_t> expected(160 * 120 * 3);
+  renderer.render("left_eye_foveal", {160, 120}, expected.data());
+  EXPECT_EQ(image.data, expected);
+  r.request_camera("no_such_camera", 43);
+  EXPECT_EQ(r.images.size(), 1u);
+  EXPECT_EQ(r.requests.rejected(), 1);
+  EXPECT_TRUE(r.pairs.empty());
 }
 
 TEST(ImagesOnRequest, RejectsAnUnsupportedSizeOrAMalformedRequestAndGoesOn) {

@@ -10,6 +10,7 @@
 #include <nico_lcm/motor_command_t.hpp>
 #include <nico_lcm/point3_t.hpp>
 #include <nico_lcm/scene_command_t.hpp>
+#include <nico_lcm/tick_t.hpp>
 
 #include "nico/drivers/calibration.hpp"
 #include "nico/nodes/sim_node.hpp"
@@ -255,6 +256,29 @@ TEST(SimNode, PublishesTheTrueHandAndShoulderAndReportsItsCalibrationWhenAsked) 
   const auto reported = runtime::from_message(reports.back());
   for (const auto& name : joints.names()) EXPECT_EQ(reported.counts(name, 0.1), joints.counts(name, 0.1)) << name;
   EXPECT_EQ(node.counters().calibrations, 0) << "its own report is not a calibration it obeys";
+}
+
+TEST(SimNode, PublishesItsSimulatedTimeAfterEachStateWhenAsked) {
+  sim::Simulator s(kScene);
+  runtime::LcmBus bus("memq://");
+  nodes::SimNodeOptions options;
+  options.publish_sim_clock = true;
+  nodes::SimNode node(s, bus, options);
+  std::vector<std::string> order;
+  std::vector<int64_t> clock;
+  bus.subscribe(runtime::kJointStateChannel,
+                [&](const std::string& c, const std::vector<uint8_t>&) { order.push_back(c); });
+  bus.subscribe(runtime::kSimClockChannel, [&](const std::string& c, const std::vector<uint8_t>& b) {
+    order.push_back(c);
+    clock.push_back(runtime::decode_message<nico_lcm::tick_t>(b.data(), b.size()).utime);
+  });
+  for (int i = 0; i < 3; ++i) node.tick(5'000'000 + 250'000 * i);  // wall-clock stamps, spaced unevenly
+  while (bus.handle(0)) {
+  }
+  ASSERT_EQ(clock.size(), 3u);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(clock[i], std::llround(1e6 * s.options().tick_seconds * (i + 1)));
+  EXPECT_EQ(order.front(), runtime::kJointStateChannel);
+  EXPECT_EQ(order[1], runtime::kSimClockChannel);
 }
 
 TEST(LcmMotorDriver, NoRobotIsAClearTimeout) {
