@@ -46,6 +46,12 @@ class DevelopRun:
         "reach, point and joint-attention stages with nico-sim, nico-reach and the head-pose node as "
         "processes over udpm on a real-time clock, their logs in <stage>/nodes/; the rest lcm-lockstep).",
     )
+    sim_speed: float = option(
+        DEFAULTS.sim_speed,
+        "With --transport processes: nico-sim's simulated seconds per wall-clock second (1: real time; the "
+        "full joint-attention stage then takes about 20 minutes).",
+        "--sim-speed",
+    )
     lcm_log: str | None = option(
         None,
         "Record the run's LCM traffic into this LCM event log (lcm-logplayer and lcm's EventLog read it).",
@@ -72,7 +78,7 @@ def develop(run: DevelopRun, out: str | None, as_json: bool) -> None:
     from nico.core import robot_description
     from nico.experiments import report
     from nico.experiments.develop import Development, StageNotReady, message_counts_since, plan_stages
-    from nico.experiments.node_processes import NodeDied
+    from nico.experiments.node_processes import ProcessesError
     from nico.robot import transport
 
     only = [s.strip() for s in run.stages.split(",") if s.strip()]
@@ -84,7 +90,10 @@ def develop(run: DevelopRun, out: str | None, as_json: bool) -> None:
         robot=run.robot,
         ball_method=run.ball_method,
         processes=run.transport == PROCESSES,
+        sim_speed=run.sim_speed,
     )
+    if not run.sim_speed > 0:
+        raise typer.BadParameter("--sim-speed must be > 0", param_hint="--sim-speed")
     try:
         stages = plan_stages(run.from_stage, only, robot_description.load(run.robot))
     except (ValueError, robot_description.DescriptionError) as error:
@@ -109,7 +118,7 @@ def develop(run: DevelopRun, out: str | None, as_json: bool) -> None:
             results = development.run(run.from_stage, only)
         except StageNotReady as error:
             raise typer.BadParameter(str(error)) from None
-        except NodeDied as error:
+        except ProcessesError as error:
             console.print(f"nico develop: {error}; finished stages kept in {folder}")
             raise typer.Exit(1) from None
         except KeyboardInterrupt:

@@ -67,6 +67,7 @@ class DevelopConfig:
     #: The reach and point stages' movements on the robot by nico-sim and nico-reach as processes over LCM,
     #: on a real-time clock (experiments.robot_processes), on a robot powered on afresh; the rest in process.
     processes: bool = False
+    sim_speed: float = 1.0  #: with processes: nico-sim's simulated seconds per second (1: real time)
 
     def effective(self) -> DevelopConfig:
         if not self.quick:
@@ -308,6 +309,11 @@ class Development:
         )
         return robot_reach.summary(results, self.robot.sim.time - sim_before)
 
+    def _process_options(self, stage: str) -> node_processes.ProcessOptions:
+        """The nodes of ``stage`` as processes: logs in <stage>/nodes/, nico-sim at the config's speed."""
+        logs = self.stage_dir(stage) / "nodes"
+        return node_processes.ProcessOptions(logs=logs, speed=self.config.sim_speed)
+
     def _reach_in_processes(self, config: reach_experiment.ReachConfig) -> dict:
         """_reach_on_robot's reaches with nico-sim and nico-reach as processes; their logs and reports in
         reach/nodes/."""
@@ -317,7 +323,7 @@ class Development:
             robot_reach.targets(count, config.seed + 4, self.body),
             self._babble_config(),
             self._robot_config(),
-            node_processes.ProcessOptions(logs=self.stage_dir("reach") / "nodes"),
+            self._process_options("reach"),
             lambda k: self.say("reach", f"on the robot, as processes: target {k}/{count}"),
         )
         sim_s = run["nodes"]["sim"]["ticks"] * node_processes.TICK_S
@@ -368,7 +374,7 @@ class Development:
                 rng,
                 self._babble_config(),
                 self._robot_config(),
-                node_processes.ProcessOptions(logs=self.stage_dir("point") / "nodes"),
+                self._process_options("point"),
                 lambda k: self.say("point", f"on the robot, as processes: {k}/{count}"),
             )
             return run | {"transport": "processes"}
@@ -403,7 +409,7 @@ class Development:
                 ["dan"],
                 train,
                 test,
-                node_processes.ProcessOptions(logs=self.stage_dir("joint_attention") / "nodes"),
+                self._process_options("joint_attention"),
                 seed,
                 config,
                 lambda what, k, n: self.say("joint_attention", f"on the robot, as processes: {what} {k}/{n}"),

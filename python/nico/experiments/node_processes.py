@@ -30,7 +30,11 @@ RMEM_MAX = Path("/proc/sys/net/core/rmem_max")
 TICK_S = 0.1  #: nico-sim's simulated seconds per tick
 
 
-class NodeDied(RuntimeError):
+class ProcessesError(RuntimeError):
+    """The run's nodes cannot run as processes here, or one failed."""
+
+
+class NodeDied(ProcessesError):
     """A node of the run ended before the run did."""
 
 
@@ -43,10 +47,10 @@ class ProcessOptions:
 
 
 def check_receive_buffer() -> None:
-    """RuntimeError, saying what to do, if the kernel would cap LCM's receive buffers below RECEIVE_BUFFER:
+    """ProcessesError, saying what to do, if the kernel would cap LCM's receive buffers below RECEIVE_BUFFER:
     stereo pairs would then be dropped."""
     if RMEM_MAX.exists() and int(RMEM_MAX.read_text()) < RECEIVE_BUFFER:
-        raise RuntimeError(
+        raise ProcessesError(
             f"net.core.rmem_max is {int(RMEM_MAX.read_text())} bytes; LCM needs {RECEIVE_BUFFER} for the "
             f"stereo pairs: sudo sysctl -w net.core.rmem_max={RECEIVE_BUFFER}"
         )
@@ -105,7 +109,7 @@ class NodeProcesses:
     def __enter__(self):
         check_receive_buffer()
         try:
-            self.launcher.add(NodeSpec("sim", tuple(self.sim_command)))
+            self.add("sim", self.sim_command, "nico-sim:")
             with self.watching():
                 self.start()
         except BaseException:
@@ -117,8 +121,12 @@ class NodeProcesses:
         """With nico-sim running: connect to it and start the other nodes (subclasses)."""
 
     def add(self, name: str, command: list[str], banner: str) -> None:
-        """Starts node ``name`` and waits until it printed ``banner`` (it listens)."""
-        self.launcher.add(NodeSpec(name, tuple(command)))
+        """Starts node ``name`` and waits until it printed ``banner`` (it listens); ProcessesError if its
+        command is not found."""
+        try:
+            self.launcher.add(NodeSpec(name, tuple(command)))
+        except FileNotFoundError as error:
+            raise ProcessesError(str(error)) from None
         wait_for_start(self.launcher, name, banner)
 
     @contextlib.contextmanager
