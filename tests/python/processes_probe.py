@@ -41,6 +41,8 @@ def interrupted(model: str, targets: np.ndarray, options: node_processes.Process
     """Ctrl-C (SIGINT to this process) during the second reach: how the run ends, and whether the nodes that
     ran during it are still there."""
     nodes: list[int] = []
+    # as at a terminal: a parent without job control (a background test run) leaves SIGINT ignored
+    signal.signal(signal.SIGINT, signal.default_int_handler)
 
     def interrupt(k: int) -> None:
         if k == 1:

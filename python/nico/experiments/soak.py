@@ -83,20 +83,25 @@ class _TimedPipeline:
         return out
 
 
-class _TimedController:
-    """The controller with its ticks timed; everything else (set_target, take_imu, ...) passed through."""
+class _Timed:
+    """``target`` with each call of its ``method`` timed as one control tick; everything else passed
+    through."""
 
-    def __init__(self, controller, clock: TickClock):
-        self.controller, self.clock = controller, clock
+    def __init__(self, target, method: str, clock: TickClock):
+        self.target, self.method, self.clock = target, method, clock
 
     def __getattr__(self, name: str):
-        return getattr(self.controller, name)
+        attribute = getattr(self.target, name)
+        if name != self.method:
+            return attribute
 
-    def tick(self, theta, hand):
-        start = time.perf_counter()
-        out = self.controller.tick(theta, hand)
-        self.clock.end_tick(time.perf_counter() - start)
-        return out
+        def timed(*args):
+            start = time.perf_counter()
+            out = attribute(*args)
+            self.clock.end_tick(time.perf_counter() - start)
+            return out
+
+        return timed
 
 
 class TimedReacher(RobotReacher):
@@ -107,16 +112,12 @@ class TimedReacher(RobotReacher):
         super().__init__(robot, net)
         self.clock = clock
         self.pipelines = {w: _TimedPipeline(p, clock) for w, p in self.pipelines.items()}
+        if self.link is not None:
+            self.link = _Timed(self.link, "step", clock)
 
     def _controller(self):
         controller = super()._controller()
-        return controller if self.lockstep is not None else _TimedController(controller, self.clock)
-
-    def _node_step(self, hand):
-        start = time.perf_counter()
-        out = super()._node_step(hand)
-        self.clock.end_tick(time.perf_counter() - start)
-        return out
+        return controller if self.link is not None else _Timed(controller, "tick", self.clock)
 
 
 def prepare(config: SoakConfig) -> tuple[TimedReacher, TickClock, dict]:

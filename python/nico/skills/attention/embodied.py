@@ -158,11 +158,18 @@ class EmbodiedRobot:
         self.face_errors: list[float] = []  #: per rendered frame: estimated vs true head direction [deg]
         self.face_missed = 0  #: frames whose facial features were not all found
         self._true: dict[int, np.ndarray] = {}  # frame stamp -> the head's true direction, until it is scored
+        self._last_pose: np.ndarray | None = None
         self._asked = 0  # frames rendered since the last take
         self._home_posture = head_posture(NICO.power_on_keyframe)
         self._look_posture = head_posture(NICO.look_keyframe)
         self.robot.command_positions(self._home_posture | dict(zip(ARM_JOINTS, NICO.arm_rest, strict=True)))
         self.robot.tick(20)
+
+    @property
+    def head_estimate(self) -> np.ndarray | None:
+        """The caregiver's head direction as last estimated from the foveal image (eye frame), or None; over
+        LCM, as last received."""
+        return self._last_pose
 
     @property
     def time_s(self) -> float:
@@ -274,7 +281,9 @@ class EmbodiedRobot:
             self.senses.request_image(FACE_CAMERA, self.config.face_width, utime)
             return
         camera = self.frames.camera_pose_at(FACE_CAMERA, self.robot.joint_names, self.robot.joint_positions())
-        self.node.frame(utime, camera)
+        pose = self.node.frame(utime, camera)
+        if pose.found:
+            self._last_pose = np.asarray(pose.direction)
 
     def _score(self, utime: int, direction: np.ndarray | None) -> None:
         """A frame's estimate as the learner received it, against the head's true direction."""
@@ -283,6 +292,7 @@ class EmbodiedRobot:
             self.face_missed += 1
         else:
             self.face_errors.append(angle_deg(direction, truth))
+            self._last_pose = direction
 
     def _frames(self) -> int:
         """The frames rendered since the last take (the learner waits for their estimates)."""
