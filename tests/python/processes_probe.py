@@ -21,6 +21,7 @@ from nico.core.learning import Rbfn
 from nico.experiments import attention_processes, node_processes, robot_processes, robot_reach
 from nico.skills.attention import embodied
 from nico.skills.babbling import BabbleConfig, ready_robot
+from nico.skills.reach_args import nico_reach_args
 from nico.skills.robot_reacher import RobotReachConfig, RobotReacher, point_on_robot
 
 BABBLING, CONFIG = BabbleConfig(seed=0), RobotReachConfig()
@@ -95,13 +96,17 @@ def main(tmp: Path, model: str, mode: str, count: int, speed: float) -> None:
         return
     reacher = RobotReacher(ready_robot(BABBLING), Rbfn.load(model), CONFIG)
     if mode == "reach":
+        reach_args = nico_reach_args(reacher, model)  # before the reaches: the posture it is made at
         here = robot_reach.reaches(reacher, targets)
         there = robot_processes.reaches(model, targets, BABBLING, CONFIG, options)
     else:
         rng = (np.random.default_rng(5) for _ in range(2))
         here = point_on_robot(reacher, count, next(rng))
         there = robot_processes.points(model, count, next(rng), BABBLING, CONFIG, options)
-    emit({"in_process": here, **there, "left": children("nico-")})
+    emit(
+        {"in_process": here, **there, "left": children("nico-")}
+        | ({"reach_args": reach_args} if mode == "reach" else {})
+    )
 
 
 if __name__ == "__main__":

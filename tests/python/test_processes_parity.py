@@ -10,8 +10,19 @@ from nico.body.kinematics import ArmKinematics
 
 TARGETS = EPISODES = 20
 #: nico-sim's --speed: twice real time leaves every tick 50 ms for its messages (a 640×480 pair's render
-#: stops the clock); joint attention, whose ticks carry less, runs at four times
-SPEED, ATTENTION_SPEED = 2.0, 4.0
+#: stops the clock)
+SPEED = 2.0
+
+
+def options(argv: list[str]) -> dict[str, str | None]:
+    """A command line's options: each --name with the value after it (None for a flag)."""
+    out, name = {}, None
+    for arg in argv:
+        if arg.startswith("--"):
+            out[arg], name = None, arg
+        elif name is not None:
+            out[name], name = arg, None
+    return out
 
 
 @pytest.fixture(scope="module")
@@ -25,6 +36,12 @@ def test_twenty_reaches_as_processes_land_within_half_a_millimetre_of_the_lock_s
 ):
     result = run_probe("processes_probe.py", tmp_path, model_file, "reach", TARGETS, SPEED, timeout=400)
     here, there = result["in_process"], result["results"]
+    # nico-reach ran the in-process reacher's controller; the eyes' geometry in the head, from the encoders'
+    # angles there and from the simulator's here, agrees to their quantisation
+    ran, asked = options(result["commands"]["reach"][1:]), options(result["reach_args"])
+    eyes = [np.array(o.pop("--eye-in-imu").split(","), float) for o in (ran, asked)]
+    np.testing.assert_allclose(eyes[0], eyes[1], atol=1e-3)
+    assert {k: v for k, v in ran.items() if k in asked} == asked
     assert len(here) == len(there) == TARGETS and all(r["seen"] for r in here + there)
     errors = np.array([[a["error_mm"], b["error_mm"]] for a, b in zip(here, there, strict=True)])
     assert np.all(np.abs(errors[:, 0] - errors[:, 1]) <= 0.5), errors
@@ -50,16 +67,18 @@ def test_points_as_processes_end_along_the_lock_step_ones(tmp_path, model_file):
 
 @needs_namespace
 def test_a_joint_attention_session_as_processes_learns_and_answers_as_the_lock_step_one(tmp_path, model_file):
-    result = run_probe(
-        "processes_probe.py", tmp_path, model_file, "attend", EPISODES, ATTENTION_SPEED, timeout=600
-    )
+    result = run_probe("processes_probe.py", tmp_path, model_file, "attend", EPISODES, SPEED, timeout=600)
     here, there = result["in_process"], result
     assert len(here["episodes"]) + len(here["trials"]) == EPISODES
-    # the same objects pointed at and looked at; frame by frame the same head poses received at the same times
+    # the same objects pointed at and looked at; frame by frame the head poses received at the same times,
+    # alike to within the estimator's own error (0.4 deg mean at 320x240). On an idle machine they are the
+    # same; with both cores busy besides, they differed by up to 0.3 deg: a command that lands a tick late
+    # moves the camera a little.
     for a, b in zip(here["episodes"], there["episodes"], strict=True):
         assert a[:2] == b[:2]
         np.testing.assert_allclose(b[2], a[2], atol=1e-6)
-        np.testing.assert_allclose(b[3], a[3], atol=1e-6)
+        cosines = np.clip(np.sum(np.array(a[3]) * np.array(b[3]), axis=1), -1.0, 1.0)
+        assert np.degrees(np.arccos(cosines)).max() < 0.5
     # the same objects recognised, and indicated by the answering points
     assert here["trials"] == there["trials"]
     for key in ("recognition_rate", "frames", "pointing_indicated_fraction", "objects_seen"):
@@ -67,7 +86,8 @@ def test_a_joint_attention_session_as_processes_learns_and_answers_as_the_lock_s
     assert there["metrics"]["frames"] > 30 * EPISODES and there["metrics"]["head_pose_found_fraction"] == 1.0
     node = result["nodes"]["head_pose"]
     assert node["frames"] == there["metrics"]["frames"] and node["rejected"] == 0
-    assert result["nodes"]["sim"]["rejected_image_requests"] == result["nodes"]["sim"]["invalid"] == 0
+    sim = result["nodes"]["sim"]
+    assert sim["rejected_image_requests"] == sim["invalid"] == sim["stale"] == 0
     assert result["exit_codes"] == {"sim": 0, "head_pose": 0} and result["left"] == []
 
 

@@ -99,7 +99,7 @@ def _report(launcher: Launcher, name: str) -> dict | None:
 class NodeProcesses:
     """nico-sim of ``sim_command`` as a process, watched, for ``with``; ``start`` (of a subclass) connects to
     it and starts more nodes (``add``). On leaving, every node is stopped; ``run`` then holds each node's
-    report and exit code. NodeDied (naming the node and how it ended) if one ends first."""
+    report, exit code and command line. NodeDied (naming the node and how it ended) if one ends first."""
 
     def __init__(self, sim_command: list[str], options: ProcessOptions):
         self.sim_command, self.options = sim_command, options
@@ -147,4 +147,6 @@ class NodeProcesses:
 
     def __exit__(self, *exc) -> None:
         codes = self.launcher.stop()
+        commands = {node.name: list(node.command) for node in self.launcher.nodes}
         self.run = {"nodes": {n: _report(self.launcher, n) for n in codes}, "exit_codes": codes}
+        self.run["commands"] = commands

@@ -45,6 +45,7 @@ class _Inbox:
         self.pair: nico_lcm.stereo_image_t | None = None
         self.truth: dict[str, nico_lcm.point3_t] = {}  # site -> its newest true position
         self.calibration: bytes | None = None
+        self.images = 0  # single-camera images nico-sim has answered with
         self.sites = sites  # channel -> site
 
     def subscribe(self, lc: lcm.LCM) -> None:
@@ -63,12 +64,16 @@ class _Inbox:
         def on_calibration(_c: str, data: bytes) -> None:
             self.calibration = data
 
+        def on_image(_c: str, _data: bytes) -> None:
+            self.images += 1
+
         lc.subscribe(runtime.JOINT_STATE_CHANNEL, on_state)
         lc.subscribe(runtime.SIM_CLOCK_CHANNEL, on_clock)
         lc.subscribe(runtime.STEREO_CHANNEL, on_pair)
         for channel in self.sites:
             lc.subscribe(channel, on_truth)
         lc.subscribe(runtime.JOINT_CALIBRATION_STATE_CHANNEL, on_calibration)
+        lc.subscribe(runtime.CAMERA_CHANNEL, on_image)
 
 
 class SimOverLcm:
@@ -98,6 +103,16 @@ class SimOverLcm:
         self.robot.tick_hooks.insert(0, self._sync)
         #: The model the simulator runs, for what does not change: joint ranges, the head's geometry.
         self.world = sim.World(description.scene(scene))
+
+    def posed_world(self) -> sim.World:
+        """``world`` at the robot's measured joint angles, for the geometry that depends on them (the eyes in
+        the head)."""
+        positions = np.asarray(self.world.joint_positions)
+        for name, value in zip(self.robot.joint_names, self.robot.joint_positions(), strict=True):
+            positions[self.world.joint_index(name)] = value
+        self.world.joint_positions = positions
+        self.world.forward_kinematics()
+        return self.world
 
     @property
     def utime(self) -> int:
@@ -148,16 +163,24 @@ class SimOverLcm:
 
     def request_image(self, camera: str, width: int, utime: int) -> None:
         """Asks for ``camera``'s image of the newest state, ``width`` wide (4:3), stamped ``utime``; it comes
-        on NICO_CAMERA to whoever listens (the head-pose node)."""
+        on NICO_CAMERA to whoever listens (the head-pose node). Returns once nico-sim has sent it: a burst of
+        requests would queue the commands behind them until they are too old to obey."""
         request = nico_lcm.camera_request_t()
         request.utime, request.camera, request.width, request.height = utime, camera, width, width * 3 // 4
+        inbox = self._inbox
+        answered = inbox.images + 1
         self.lc.publish(runtime.CAMERA_REQUEST_CHANNEL, request.encode())
+        self._wait(
+            lambda: inbox.images >= answered, self.answer_timeout, f"{camera} image (--images-on-request)"
+        )
 
     def place(self, body: str, position_m: np.ndarray, quaternion=(1.0, 0.0, 0.0, 0.0)) -> None:
         """Moves the scene's mocap ``body`` to ``position_m`` [m, world], at ``quaternion`` (w, x, y, z;
         default upright)."""
         command = nico_lcm.scene_command_t()
-        command.utime, command.body = self.utime, body
+        # stamped now: nico-sim judges a command's age by the wall clock, and frames rendered since the newest
+        # state (its clock standing still meanwhile) can leave that state's stamp too old
+        command.utime, command.body = runtime.now_utime(), body
         command.position = [float(v) for v in position_m]
         command.quaternion = [float(v) for v in quaternion]
         self.lc.publish(runtime.SCENE_COMMAND_CHANNEL, command.encode())

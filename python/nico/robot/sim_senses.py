@@ -26,6 +26,10 @@ class SimSenses:
         left, right = (self.renderer.render(c, width, vision.height_of(width)) for c in cameras)
         return left, right
 
+    def posed_world(self) -> sim.World:
+        """The simulator's world, at the robot's joint angles as they are."""
+        return self.world
+
     @property
     def sim_time(self) -> float:
         """The simulated time [s]."""

@@ -101,7 +101,7 @@ class RobotReacher:
         self.shoulder = pointing.shoulder_estimate(net)  # where f~ places the shoulder: pointing's aim
         self.gyro = NeckGyro(robot)
         # v_gyro = E v_eye: hardware geometry, fixed while the eyes are parallel and still in the head
-        self.eye_in_imu = np.asarray(sim.eye_in_imu(self.senses.world, self.body))
+        self.eye_in_imu = np.asarray(sim.eye_in_imu(self.senses.posed_world(), self.body))
         self.neck_reference_deg = self.gyro.neck_deg()  # the head now (babble posture): the model's frame
         self.pipelines = {
             w: vision.ball_pipeline(
