@@ -26,7 +26,7 @@
 #include "nico/runtime/clock.hpp"
 #include "nico/runtime/fixed_rate_executor.hpp"
 #include "nico/runtime/loop_stats_message.hpp"
-#include "nico/runtime/message_codec.hpp"
+#include "nico/runtime/typed_bus.hpp"
 #include "nico/vision/camera_io.hpp"
 
 namespace {
@@ -339,8 +339,7 @@ int main(int argc, char** argv) {
       if (stats.ticks % stats_every == 0) {
         const auto msg = nico::runtime::to_message(stats, "nico-reach", node.counters().stale_messages(),
                                                    nico::runtime::now_utime());
-        const auto bytes = nico::runtime::encode_message(msg);
-        bus.publish(nico::runtime::kLoopStatsChannel, bytes.data(), bytes.size());
+        nico::runtime::publish_message(bus, nico::runtime::kLoopStatsChannel, msg);
       }
     }
     const auto s = executor.statistics();

@@ -24,7 +24,7 @@
 #include "nico/runtime/clock.hpp"
 #include "nico/runtime/fixed_rate_executor.hpp"
 #include "nico/runtime/loop_stats_message.hpp"
-#include "nico/runtime/message_codec.hpp"
+#include "nico/runtime/typed_bus.hpp"
 #include "nico/sim/sim_motor_driver.hpp"
 
 namespace {
@@ -191,8 +191,7 @@ int main(int argc, char** argv) {
       if (stats.ticks % 10 == 0) {
         const auto msg = nico::runtime::to_message(
             stats, "nico-sim", node.counters().stale + node.counters().out_of_order, nico::runtime::now_utime());
-        const auto bytes = nico::runtime::encode_message(msg);
-        bus.publish(nico::runtime::kLoopStatsChannel, bytes.data(), bytes.size());
+        nico::runtime::publish_message(bus, nico::runtime::kLoopStatsChannel, msg);
       }
     }
     const auto s = executor.statistics();

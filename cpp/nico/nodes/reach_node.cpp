@@ -18,6 +18,7 @@
 #include "nico/runtime/channels.hpp"
 #include "nico/runtime/clock.hpp"
 #include "nico/runtime/message_codec.hpp"
+#include "nico/runtime/typed_bus.hpp"
 
 namespace nico::nodes {
 
@@ -28,12 +29,6 @@ using Status = nico_lcm::reach_status_t;
 
 constexpr double kDegPerRad = 180.0 / M_PI;
 const std::string kHandObject = "hand_ball";
-
-template <class Message>
-void publish(runtime::LcmBus& bus, const std::string& channel, const Message& msg) {
-  const auto bytes = runtime::encode_message(msg);
-  bus.publish(channel, bytes.data(), bytes.size());
-}
 
 /// An rgb8 image_t as a CV_8UC3 view of its bytes; throws DecodeError if it is not one.
 cv::Mat view(const nico_lcm::image_t& image) {
@@ -87,17 +82,18 @@ ReachNode::ReachNode(control::ReachController& controller, runtime::LcmBus& bus,
     throw std::invalid_argument("reach node: " + std::to_string(options_.joints.size()) + " joints named, but the " +
                                 "controller drives " + std::to_string(controller_.num_joints()));
   if (options_.watchdog_us <= 0) throw std::invalid_argument("reach node: the watchdog timeout must be > 0");
-  using Bytes = std::vector<uint8_t>;
+  using runtime::subscribe_message;
   subscriptions_ = {
-      bus_.subscribe(runtime::kJointStateChannel, [this](const std::string&, const Bytes& b) { on_joint_state(b); }),
-      bus_.subscribe(runtime::kTargetChannel, [this](const std::string&, const Bytes& b) { on_target(b); }),
-      bus_.subscribe(runtime::kHandChannel, [this](const std::string&, const Bytes& b) { on_hand(b); }),
-      bus_.subscribe(runtime::kStereoChannel, [this](const std::string&, const Bytes& b) { on_stereo(b); }),
-      bus_.subscribe(runtime::kImuChannel, [this](const std::string&, const Bytes& b) { on_imu(b); }),
-      bus_.subscribe(runtime::kTargetFineChannel, [this](const std::string&, const Bytes& b) { on_target_fine(b); })};
+      subscribe_message(bus_, runtime::kJointStateChannel, *this, &ReachNode::on_joint_state, &ReachNode::reject),
+      subscribe_message(bus_, runtime::kTargetChannel, *this, &ReachNode::on_target, &ReachNode::reject),
+      subscribe_message(bus_, runtime::kHandChannel, *this, &ReachNode::on_hand, &ReachNode::reject),
+      bus_.subscribe(runtime::kStereoChannel,
+                     [this](const std::string&, const std::vector<uint8_t>& b) { on_stereo(b); }),
+      subscribe_message(bus_, runtime::kImuChannel, *this, &ReachNode::on_imu, &ReachNode::reject),
+      subscribe_message(bus_, runtime::kTargetFineChannel, *this, &ReachNode::on_target_fine, &ReachNode::reject)};
   if (options_.lockstep)
     subscriptions_.push_back(
-        bus_.subscribe(runtime::kTickChannel, [this](const std::string&, const Bytes& b) { on_tick(b); }));
+        subscribe_message(bus_, runtime::kTickChannel, *this, &ReachNode::on_tick, &ReachNode::reject));
 }
 
 ReachNode::~ReachNode() {
@@ -120,101 +116,76 @@ bool ReachNode::fresh(runtime::FreshnessCheck& check, int64_t utime) {
   return runtime::admit(check, utime, heard_utime_, counters_, last_error_);
 }
 
-void ReachNode::on_tick(const std::vector<uint8_t>& bytes) {
-  try {
-    const auto msg = runtime::decode_message<nico_lcm::tick_t>(bytes.data(), bytes.size());
-    if (!fresh(tick_fresh_, msg.utime)) return;
-    ++counters_.ticks;
-    tick(msg.utime);
-  } catch (const std::exception& e) {
-    reject(e.what());
-  }
+void ReachNode::on_tick(const nico_lcm::tick_t& msg) {
+  if (!fresh(tick_fresh_, msg.utime)) return;
+  ++counters_.ticks;
+  tick(msg.utime);
 }
 
-void ReachNode::on_target_fine(const std::vector<uint8_t>& bytes) {
-  try {
-    const auto msg = runtime::decode_message<nico_lcm::point3_t>(bytes.data(), bytes.size());
-    if (!fresh(fine_fresh_, msg.utime)) return;
-    const Eigen::Vector3d target = Eigen::Map<const Eigen::Vector3d>(msg.position) * 1000.0;
+void ReachNode::on_target_fine(const nico_lcm::point3_t& msg) {
+  if (!fresh(fine_fresh_, msg.utime)) return;
+  const Eigen::Vector3d target = Eigen::Map<const Eigen::Vector3d>(msg.position) * 1000.0;
+  fine_target_.reset();
+  if (msg.valid && target.allFinite()) fine_target_.emplace(msg.utime, target);
+}
+
+void ReachNode::on_joint_state(const nico_lcm::joint_state_t& msg) {
+  const auto n = static_cast<std::size_t>(msg.num_joints);
+  if (msg.name.size() != n || msg.position.size() != n)
+    throw runtime::DecodeError("joint_state_t: array sizes disagree with num_joints");
+  if (!msg.calibrated) return reject("joint_state_t is not calibrated: positions are meaningless");
+  Eigen::VectorXd theta(static_cast<Eigen::Index>(options_.joints.size()));
+  for (std::size_t j = 0; j < options_.joints.size(); ++j) {
+    std::size_t i = 0;
+    while (i < n && msg.name[i] != options_.joints[j]) ++i;
+    if (i == n) return reject("joint_state_t lacks joint '" + options_.joints[j] + "'");
+    theta(static_cast<Eigen::Index>(j)) = msg.position[i] * kDegPerRad;
+  }
+  Eigen::VectorXd neck(static_cast<Eigen::Index>(options_.neck_joints.size()));
+  bool has_neck = neck.size() > 0;
+  for (std::size_t j = 0; j < options_.neck_joints.size() && has_neck; ++j) {
+    const auto it = std::find(msg.name.begin(), msg.name.end(), options_.neck_joints[j]);
+    has_neck = it != msg.name.end();
+    if (has_neck) neck(static_cast<Eigen::Index>(j)) = msg.position[std::distance(msg.name.begin(), it)] * kDegPerRad;
+  }
+  if (!fresh(state_fresh_, msg.utime)) return;
+  theta_deg_ = theta;
+  neck_deg_.reset();  // a joint state without the neck: gyro samples cannot tell whether the neck moves
+  if (has_neck) neck_deg_ = neck;
+  ++counters_.joint_states;
+}
+
+void ReachNode::on_target(const nico_lcm::point3_t& msg) {
+  if (!fresh(target_fresh_, msg.utime)) return;
+  ++counters_.targets;
+  if (!msg.valid && options_.restart_on_unseen_target) {
+    controller_.restart();
+    theta_tilde_.reset();
     fine_target_.reset();
-    if (msg.valid && target.allFinite()) fine_target_.emplace(msg.utime, target);
-  } catch (const std::exception& e) {
-    reject(e.what());
+  }
+  if (!msg.valid) return;  // not seen: keep reaching for the last one, or (restarted) wait for the next
+  const Eigen::Vector3d target = Eigen::Map<const Eigen::Vector3d>(msg.position) * 1000.0;
+  const auto& current = controller_.target();
+  if (current && target.allFinite() && (target - *current).norm() < options_.retarget_mm) return;
+  theta_tilde_.reset();                 // a new reach starts from the encoders
+  std::optional<Eigen::Vector3d> fine;  // the same sighting at the fine resolution, when it came with it
+  if (fine_target_ && fine_target_->first == msg.utime) fine = fine_target_->second;
+  fine_target_.reset();
+  try {
+    controller_.set_target(target, fine);
+  } catch (const std::invalid_argument& e) {
+    ++counters_.rejected_targets;
+    last_error_ = e.what();
   }
 }
 
-void ReachNode::on_joint_state(const std::vector<uint8_t>& bytes) {
-  try {
-    const auto msg = runtime::decode_message<nico_lcm::joint_state_t>(bytes.data(), bytes.size());
-    const auto n = static_cast<std::size_t>(msg.num_joints);
-    if (msg.name.size() != n || msg.position.size() != n)
-      throw runtime::DecodeError("joint_state_t: array sizes disagree with num_joints");
-    if (!msg.calibrated) return reject("joint_state_t is not calibrated: positions are meaningless");
-    Eigen::VectorXd theta(static_cast<Eigen::Index>(options_.joints.size()));
-    for (std::size_t j = 0; j < options_.joints.size(); ++j) {
-      std::size_t i = 0;
-      while (i < n && msg.name[i] != options_.joints[j]) ++i;
-      if (i == n) return reject("joint_state_t lacks joint '" + options_.joints[j] + "'");
-      theta(static_cast<Eigen::Index>(j)) = msg.position[i] * kDegPerRad;
-    }
-    Eigen::VectorXd neck(static_cast<Eigen::Index>(options_.neck_joints.size()));
-    bool has_neck = neck.size() > 0;
-    for (std::size_t j = 0; j < options_.neck_joints.size() && has_neck; ++j) {
-      const auto it = std::find(msg.name.begin(), msg.name.end(), options_.neck_joints[j]);
-      has_neck = it != msg.name.end();
-      if (has_neck) neck(static_cast<Eigen::Index>(j)) = msg.position[std::distance(msg.name.begin(), it)] * kDegPerRad;
-    }
-    if (!fresh(state_fresh_, msg.utime)) return;
-    theta_deg_ = theta;
-    neck_deg_.reset();  // a joint state without the neck: gyro samples cannot tell whether the neck moves
-    if (has_neck) neck_deg_ = neck;
-    ++counters_.joint_states;
-  } catch (const std::exception& e) {
-    reject(e.what());
-  }
-}
-
-void ReachNode::on_target(const std::vector<uint8_t>& bytes) {
-  try {
-    const auto msg = runtime::decode_message<nico_lcm::point3_t>(bytes.data(), bytes.size());
-    if (!fresh(target_fresh_, msg.utime)) return;
-    ++counters_.targets;
-    if (!msg.valid && options_.restart_on_unseen_target) {
-      controller_.restart();
-      theta_tilde_.reset();
-      fine_target_.reset();
-    }
-    if (!msg.valid) return;  // not seen: keep reaching for the last one, or (restarted) wait for the next
-    const Eigen::Vector3d target = Eigen::Map<const Eigen::Vector3d>(msg.position) * 1000.0;
-    const auto& current = controller_.target();
-    if (current && target.allFinite() && (target - *current).norm() < options_.retarget_mm) return;
-    theta_tilde_.reset();                 // a new reach starts from the encoders
-    std::optional<Eigen::Vector3d> fine;  // the same sighting at the fine resolution, when it came with it
-    if (fine_target_ && fine_target_->first == msg.utime) fine = fine_target_->second;
-    fine_target_.reset();
-    try {
-      controller_.set_target(target, fine);
-    } catch (const std::invalid_argument& e) {
-      ++counters_.rejected_targets;
-      last_error_ = e.what();
-    }
-  } catch (const std::exception& e) {
-    reject(e.what());
-  }
-}
-
-void ReachNode::on_hand(const std::vector<uint8_t>& bytes) {
-  try {
-    const auto msg = runtime::decode_message<nico_lcm::point3_t>(bytes.data(), bytes.size());
-    if (!fresh(hand_fresh_, msg.utime)) return;
-    ++counters_.hands;
-    const Eigen::Vector3d hand = Eigen::Map<const Eigen::Vector3d>(msg.position) * 1000.0;
-    if (msg.valid && hand.allFinite()) {
-      hand_mm_ = hand;
-      hand_utime_ = msg.utime;
-    }
-  } catch (const std::exception& e) {
-    reject(e.what());
+void ReachNode::on_hand(const nico_lcm::point3_t& msg) {
+  if (!fresh(hand_fresh_, msg.utime)) return;
+  ++counters_.hands;
+  const Eigen::Vector3d hand = Eigen::Map<const Eigen::Vector3d>(msg.position) * 1000.0;
+  if (msg.valid && hand.allFinite()) {
+    hand_mm_ = hand;
+    hand_utime_ = msg.utime;
   }
 }
 
@@ -233,25 +204,20 @@ void ReachNode::on_stereo(const std::vector<uint8_t>& bytes) {
   }
 }
 
-void ReachNode::on_imu(const std::vector<uint8_t>& bytes) {
-  try {
-    const auto msg = runtime::decode_message<nico_lcm::imu_t>(bytes.data(), bytes.size());
-    if (!fresh(imu_fresh_, msg.utime)) return;
-    if (!neck_deg_) {
-      ++counters_.ignored_imus;
-      last_error_ = "imu_t before a joint state with the neck joints: ignored";
-      return;
-    }
-    const std::string why =
-        controller_.take_imu(msg.utime, Eigen::Map<const Eigen::Vector3d>(msg.angular_velocity), *neck_deg_);
-    if (why.empty()) {
-      ++counters_.imus;
-    } else {
-      ++counters_.ignored_imus;
-      last_error_ = why;
-    }
-  } catch (const std::exception& e) {
-    reject(e.what());
+void ReachNode::on_imu(const nico_lcm::imu_t& msg) {
+  if (!fresh(imu_fresh_, msg.utime)) return;
+  if (!neck_deg_) {
+    ++counters_.ignored_imus;
+    last_error_ = "imu_t before a joint state with the neck joints: ignored";
+    return;
+  }
+  const std::string why =
+      controller_.take_imu(msg.utime, Eigen::Map<const Eigen::Vector3d>(msg.angular_velocity), *neck_deg_);
+  if (why.empty()) {
+    ++counters_.imus;
+  } else {
+    ++counters_.ignored_imus;
+    last_error_ = why;
   }
 }
 
@@ -308,7 +274,7 @@ void ReachNode::publish_command(int64_t utime) {
   for (Eigen::Index j = 0; j < last_.command.size(); ++j) cmd.position.push_back(last_.command(j) / kDegPerRad);
   cmd.max_velocity.assign(options_.joints.size(), options_.max_velocity);
   cmd.max_effort.assign(options_.joints.size(), 0.0);
-  publish(bus_, runtime::kJointCommandChannel, cmd);
+  runtime::publish_message(bus_, runtime::kJointCommandChannel, cmd);
   ++counters_.commands;
 }
 
@@ -328,7 +294,7 @@ void ReachNode::publish_status(int64_t utime) {
   status.condition_number = last_.condition_number;
   status.visual_feedback = last_.visual_feedback;
   status.fine_phase = last_.fine_phase;
-  publish(bus_, runtime::kReachStatusChannel, status);
+  runtime::publish_message(bus_, runtime::kReachStatusChannel, status);
 }
 
 }  // namespace nico::nodes

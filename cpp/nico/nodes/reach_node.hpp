@@ -21,8 +21,12 @@
 #include "nico/vision/stereo_pipeline.hpp"
 
 namespace nico_lcm {
+class imu_t;
+class joint_state_t;
+class point3_t;
 class stereo_image_t;
-}
+class tick_t;
+}  // namespace nico_lcm
 
 namespace nico::nodes {
 
@@ -90,13 +94,13 @@ class ReachNode {
 
  private:
   bool fresh(runtime::FreshnessCheck& check, int64_t utime);
-  void on_joint_state(const std::vector<uint8_t>& bytes);
-  void on_target(const std::vector<uint8_t>& bytes);
-  void on_hand(const std::vector<uint8_t>& bytes);
-  void on_stereo(const std::vector<uint8_t>& bytes);
-  void on_imu(const std::vector<uint8_t>& bytes);
-  void on_target_fine(const std::vector<uint8_t>& bytes);
-  void on_tick(const std::vector<uint8_t>& bytes);
+  void on_joint_state(const nico_lcm::joint_state_t& msg);
+  void on_target(const nico_lcm::point3_t& msg);
+  void on_hand(const nico_lcm::point3_t& msg);
+  void on_stereo(const std::vector<uint8_t>& bytes);  // raw: decoded only with a rig, and counted as a pair
+  void on_imu(const nico_lcm::imu_t& msg);
+  void on_target_fine(const nico_lcm::point3_t& msg);
+  void on_tick(const nico_lcm::tick_t& msg);
   void perceive_hand();
   void publish_command(int64_t utime);
   void publish_status(int64_t utime);

@@ -18,17 +18,12 @@
 #include "nico/runtime/channels.hpp"
 #include "nico/runtime/clock.hpp"
 #include "nico/runtime/message_codec.hpp"
+#include "nico/runtime/typed_bus.hpp"
 #include "nico/sim/sim_motor_driver.hpp"
 
 namespace nico::nodes {
 
 namespace {
-
-template <class Message>
-void publish(runtime::LcmBus& bus, const std::string& channel, const Message& msg) {
-  const auto bytes = runtime::encode_message(msg);
-  bus.publish(channel, bytes.data(), bytes.size());
-}
 
 void check_sizes(std::size_t n, std::initializer_list<std::size_t> sizes, const char* type) {
   for (const auto size : sizes)
@@ -46,11 +41,11 @@ SimNode::SimNode(sim::Simulator& sim, runtime::LcmBus& bus, SimNodeOptions optio
       scene_fresh_(options.freshness),
       calibration_fresh_(options.freshness),
       commanded_utime_(sim.motors().num_joints(), -1) {
-  using Bytes = std::vector<uint8_t>;
-  bus_.subscribe(runtime::kMotorCommandChannel, [this](const std::string&, const Bytes& b) { on_motor_command(b); });
-  bus_.subscribe(runtime::kJointCommandChannel, [this](const std::string&, const Bytes& b) { on_joint_command(b); });
-  bus_.subscribe(runtime::kSceneCommandChannel, [this](const std::string&, const Bytes& b) { on_scene_command(b); });
-  bus_.subscribe(runtime::kJointCalibrationChannel, [this](const std::string&, const Bytes& b) { on_calibration(b); });
+  using runtime::subscribe_message;
+  subscribe_message(bus_, runtime::kMotorCommandChannel, *this, &SimNode::on_motor_command, &SimNode::reject);
+  subscribe_message(bus_, runtime::kJointCommandChannel, *this, &SimNode::on_joint_command, &SimNode::reject);
+  subscribe_message(bus_, runtime::kSceneCommandChannel, *this, &SimNode::on_scene_command, &SimNode::reject);
+  subscribe_message(bus_, runtime::kJointCalibrationChannel, *this, &SimNode::on_calibration, &SimNode::reject);
 }
 
 void SimNode::reject(const std::string& why) {
@@ -62,87 +57,67 @@ bool SimNode::fresh(runtime::FreshnessCheck& check, int64_t utime) {
   return runtime::admit(check, utime, options_.clock(), counters_, last_error_);
 }
 
-void SimNode::on_motor_command(const std::vector<uint8_t>& bytes) {
-  try {
-    const auto msg = runtime::decode_message<nico_lcm::motor_command_t>(bytes.data(), bytes.size());
-    const auto n = static_cast<std::size_t>(msg.num_joints);
-    check_sizes(
-        n, {msg.name.size(), msg.stop.size(), msg.target_counts.size(), msg.max_velocity.size(), msg.max_effort.size()},
-        "motor_command_t");
-    auto& motors = sim_.motors();
-    std::vector<int> joints;
-    for (const auto& name : msg.name) joints.push_back(motors.joint_index(name));  // all or nothing
-    if (!fresh(motor_fresh_, msg.utime)) return;
-    for (std::size_t i = 0; i < n; ++i) {
-      if (msg.stop[i])
-        motors.stop(joints[i]);
-      else
-        motors.command(joints[i], msg.target_counts[i], msg.max_velocity[i], msg.max_effort[i]);
-      commanded_utime_[joints[i]] = -1;  // raw counts (calibration, one long move) are not watched
-    }
-    ++counters_.motor_commands;
-  } catch (const std::exception& e) {
-    reject(e.what());
+void SimNode::on_motor_command(const nico_lcm::motor_command_t& msg) {
+  const auto n = static_cast<std::size_t>(msg.num_joints);
+  check_sizes(
+      n, {msg.name.size(), msg.stop.size(), msg.target_counts.size(), msg.max_velocity.size(), msg.max_effort.size()},
+      "motor_command_t");
+  auto& motors = sim_.motors();
+  std::vector<int> joints;
+  for (const auto& name : msg.name) joints.push_back(motors.joint_index(name));  // all or nothing
+  if (!fresh(motor_fresh_, msg.utime)) return;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (msg.stop[i])
+      motors.stop(joints[i]);
+    else
+      motors.command(joints[i], msg.target_counts[i], msg.max_velocity[i], msg.max_effort[i]);
+    commanded_utime_[joints[i]] = -1;  // raw counts (calibration, one long move) are not watched
   }
+  ++counters_.motor_commands;
 }
 
-void SimNode::on_joint_command(const std::vector<uint8_t>& bytes) {
-  try {
-    const auto msg = runtime::decode_message<nico_lcm::joint_command_t>(bytes.data(), bytes.size());
-    const auto n = static_cast<std::size_t>(msg.num_joints);
-    check_sizes(n, {msg.name.size(), msg.position.size(), msg.max_velocity.size(), msg.max_effort.size()},
-                "joint_command_t");
-    if (!calibration_) return reject("joint_command_t before calibration: send motor_command_t, or calibrate");
-    auto& motors = sim_.motors();
-    std::vector<int> joints;
-    std::vector<int64_t> targets;
-    int64_t clamped = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const int j = motors.joint_index(msg.name[i]);
-      if (!std::isfinite(msg.position[i]))
-        return reject("joint_command_t: non-finite position for '" + msg.name[i] + "'");
-      const auto& range = sim_.original_joints()[j];
-      const double position = std::clamp(msg.position[i], range.range_min, range.range_max);
-      if (position != msg.position[i]) ++clamped;
-      joints.push_back(j);
-      targets.push_back(calibration_->counts(msg.name[i], position));
-    }
-    if (!fresh(joint_fresh_, msg.utime)) return;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double velocity = msg.max_velocity[i] * std::abs(motors.counts_per_unit(joints[i]));
-      motors.command(joints[i], targets[i], velocity, msg.max_effort[i]);
-      commanded_utime_[joints[i]] = msg.utime;
-    }
-    counters_.clamped += clamped;
-    ++counters_.joint_commands;
-  } catch (const std::exception& e) {
-    reject(e.what());
+void SimNode::on_joint_command(const nico_lcm::joint_command_t& msg) {
+  const auto n = static_cast<std::size_t>(msg.num_joints);
+  check_sizes(n, {msg.name.size(), msg.position.size(), msg.max_velocity.size(), msg.max_effort.size()},
+              "joint_command_t");
+  if (!calibration_) return reject("joint_command_t before calibration: send motor_command_t, or calibrate");
+  auto& motors = sim_.motors();
+  std::vector<int> joints;
+  std::vector<int64_t> targets;
+  int64_t clamped = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const int j = motors.joint_index(msg.name[i]);
+    if (!std::isfinite(msg.position[i]))
+      return reject("joint_command_t: non-finite position for '" + msg.name[i] + "'");
+    const auto& range = sim_.original_joints()[j];
+    const double position = std::clamp(msg.position[i], range.range_min, range.range_max);
+    if (position != msg.position[i]) ++clamped;
+    joints.push_back(j);
+    targets.push_back(calibration_->counts(msg.name[i], position));
   }
+  if (!fresh(joint_fresh_, msg.utime)) return;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double velocity = msg.max_velocity[i] * std::abs(motors.counts_per_unit(joints[i]));
+    motors.command(joints[i], targets[i], velocity, msg.max_effort[i]);
+    commanded_utime_[joints[i]] = msg.utime;
+  }
+  counters_.clamped += clamped;
+  ++counters_.joint_commands;
 }
 
-void SimNode::on_scene_command(const std::vector<uint8_t>& bytes) {
-  try {
-    const auto msg = runtime::decode_message<nico_lcm::scene_command_t>(bytes.data(), bytes.size());
-    if (!fresh(scene_fresh_, msg.utime)) return;
-    sim_.scene().set_pose(msg.body, Eigen::Map<const Eigen::Vector3d>(msg.position),
-                          Eigen::Map<const Eigen::Vector4d>(msg.quaternion));
-    ++counters_.scene_commands;
-  } catch (const std::exception& e) {
-    reject(e.what());
-  }
+void SimNode::on_scene_command(const nico_lcm::scene_command_t& msg) {
+  if (!fresh(scene_fresh_, msg.utime)) return;
+  sim_.scene().set_pose(msg.body, Eigen::Map<const Eigen::Vector3d>(msg.position),
+                        Eigen::Map<const Eigen::Vector4d>(msg.quaternion));
+  ++counters_.scene_commands;
 }
 
-void SimNode::on_calibration(const std::vector<uint8_t>& bytes) {
-  try {
-    const auto msg = runtime::decode_message<nico_lcm::joint_calibration_t>(bytes.data(), bytes.size());
-    auto joints = runtime::from_message(msg);
-    for (const auto& name : joints.names()) sim_.motors().joint_index(name);
-    if (!fresh(calibration_fresh_, msg.utime)) return;
-    set_calibration(joints);
-    ++counters_.calibrations;
-  } catch (const std::exception& e) {
-    reject(e.what());
-  }
+void SimNode::on_calibration(const nico_lcm::joint_calibration_t& msg) {
+  auto joints = runtime::from_message(msg);
+  for (const auto& name : joints.names()) sim_.motors().joint_index(name);
+  if (!fresh(calibration_fresh_, msg.utime)) return;
+  set_calibration(joints);
+  ++counters_.calibrations;
 }
 
 void SimNode::set_calibration(const drivers::CalibratedJoints& joints) { calibration_ = joints; }
@@ -169,12 +144,12 @@ void SimNode::tick(int64_t utime) {
   if (options_.publish_sim_clock) {
     nico_lcm::tick_t clock;
     clock.utime = std::llround(sim_.time() * 1e6);
-    publish(bus_, runtime::kSimClockChannel, clock);
+    runtime::publish_message(bus_, runtime::kSimClockChannel, clock);
   }
   if (options_.info_every_ticks > 0 && ticks_ % options_.info_every_ticks == 0) {
     publish_motor_info(utime);
     if (options_.report_calibration && calibration_)
-      publish(bus_, runtime::kJointCalibrationStateChannel, runtime::to_message(*calibration_, utime));
+      runtime::publish_message(bus_, runtime::kJointCalibrationStateChannel, runtime::to_message(*calibration_, utime));
   }
   ++ticks_;
   for (auto& hook : hooks_) hook(sim_, bus_, utime);
@@ -190,7 +165,7 @@ void SimNode::publish_truth(int64_t utime) {
       p.position[i] = position(i);
       p.sigma[i] = 0.0;
     }
-    publish(bus_, channel, p);
+    runtime::publish_message(bus_, channel, p);
   };
   point(runtime::kTruthHandChannel, sim_.truth().hand());
   point(runtime::kTruthShoulderChannel, sim_.truth().site_position(sim_.robot().shoulder_site));
@@ -256,7 +231,7 @@ void SimNode::publish_motor_info(int64_t utime) {
     info.counts_per_unit.push_back(motors.counts_per_unit(j));
     info.max_effort.push_back(motors.max_effort(j));
   }
-  publish(bus_, runtime::kMotorInfoChannel, info);
+  runtime::publish_message(bus_, runtime::kMotorInfoChannel, info);
 }
 
 }  // namespace nico::nodes

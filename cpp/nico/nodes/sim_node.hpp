@@ -16,6 +16,13 @@
 #include "nico/runtime/lcm_bus.hpp"
 #include "nico/sim/simulator.hpp"
 
+namespace nico_lcm {
+class joint_calibration_t;
+class joint_command_t;
+class motor_command_t;
+class scene_command_t;
+}  // namespace nico_lcm
+
 namespace nico::nodes {
 
 struct SimNodeOptions {
@@ -83,10 +90,10 @@ class SimNode {
 
  private:
   bool fresh(runtime::FreshnessCheck& check, int64_t utime);
-  void on_motor_command(const std::vector<uint8_t>& bytes);
-  void on_joint_command(const std::vector<uint8_t>& bytes);
-  void on_scene_command(const std::vector<uint8_t>& bytes);
-  void on_calibration(const std::vector<uint8_t>& bytes);
+  void on_motor_command(const nico_lcm::motor_command_t& msg);
+  void on_joint_command(const nico_lcm::joint_command_t& msg);
+  void on_scene_command(const nico_lcm::scene_command_t& msg);
+  void on_calibration(const nico_lcm::joint_calibration_t& msg);
   void reject(const std::string& why);
   void watchdog(int64_t utime);
   void publish_truth(int64_t utime);

@@ -10,6 +10,7 @@
 
 #include "nico/runtime/channels.hpp"
 #include "nico/runtime/message_codec.hpp"
+#include "nico/runtime/typed_bus.hpp"
 
 namespace nico::nodes {
 
@@ -34,8 +35,7 @@ void publish_pair(sim::Simulator& sim, sim::CameraRenderer& renderer, runtime::L
   pair.utime = utime;
   fill_image(pair.left, renderer, sim.robot().left_camera, resolution, utime);
   fill_image(pair.right, renderer, sim.robot().right_camera, resolution, utime);
-  const auto bytes = runtime::encode_message(pair);
-  bus.publish(runtime::kStereoChannel, bytes.data(), bytes.size());
+  runtime::publish_message(bus, runtime::kStereoChannel, pair);
 }
 
 bool supported(sim::Resolution resolution) {
@@ -122,8 +122,7 @@ void ImagesOnRequest::on_camera_request(const std::vector<uint8_t>& bytes) {
     const auto msg = runtime::decode_message<nico_lcm::camera_request_t>(bytes.data(), bytes.size());
     nico_lcm::image_t image;
     fill_image(image, renderer_, msg.camera, requested(msg.width, msg.height), msg.utime);
-    const auto encoded = runtime::encode_message(image);
-    bus_.publish(runtime::kCameraChannel, encoded.data(), encoded.size());
+    runtime::publish_message(bus_, runtime::kCameraChannel, image);
   });
 }
 

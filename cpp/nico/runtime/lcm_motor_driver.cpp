@@ -9,6 +9,7 @@
 
 #include "nico/runtime/calibration_message.hpp"
 #include "nico/runtime/message_codec.hpp"
+#include "nico/runtime/typed_bus.hpp"
 
 namespace nico::runtime {
 
@@ -31,50 +32,47 @@ LcmMotorDriver::~LcmMotorDriver() = default;
 
 void LcmMotorDriver::subscribe() {
   auto info = std::make_shared<std::map<std::string, std::pair<double, double>>>();
-  bus_->subscribe(options_.state_channel, [this](const std::string&, const std::vector<uint8_t>& bytes) {
-    try {
-      const auto msg = decode_message<nico_lcm::joint_state_t>(bytes.data(), bytes.size());
-      const auto n = static_cast<std::size_t>(msg.num_joints);
-      if (msg.name.size() != n || msg.encoder_counts.size() != n || msg.stalled.size() != n)
-        throw DecodeError("joint_state_t: array sizes disagree with num_joints");
-      if (freshness_.check(msg.utime, options_.clock()) != Freshness::kFresh) return;
-      if (names_.empty()) {
-        names_ = msg.name;
-      } else if (msg.name != names_) {
-        last_error_ = "joint_state_t names changed";
-        return;
-      }
-      counts_.assign(msg.encoder_counts.begin(), msg.encoder_counts.end());
-      stalled_.assign(msg.stalled.begin(), msg.stalled.end());
-      state_utime_ = msg.utime;
-      calibrated_ = msg.calibrated;
-      ++states_;
-    } catch (const std::exception& e) {
-      last_error_ = e.what();
-    }
-  });
-  bus_->subscribe(options_.info_channel, [this, info](const std::string&, const std::vector<uint8_t>& bytes) {
-    try {
-      const auto msg = decode_message<nico_lcm::motor_info_t>(bytes.data(), bytes.size());
-      const auto n = static_cast<std::size_t>(msg.num_joints);
-      if (msg.name.size() != n || msg.counts_per_unit.size() != n || msg.max_effort.size() != n)
-        throw DecodeError("motor_info_t: array sizes disagree with num_joints");
-      for (std::size_t i = 0; i < n; ++i) (*info)[msg.name[i]] = {msg.counts_per_unit[i], msg.max_effort[i]};
-      if (have_info_ || names_.empty()) return;
-      std::vector<double> cpu, effort;
-      for (const auto& name : names_) {
-        const auto it = info->find(name);
-        if (it == info->end()) return;
-        cpu.push_back(it->second.first);
-        effort.push_back(it->second.second);
-      }
-      counts_per_unit_ = cpu;
-      max_effort_ = effort;
-      have_info_ = true;
-    } catch (const std::exception& e) {
-      last_error_ = e.what();
-    }
-  });
+  const auto keep_error = [this](const std::string& why) { last_error_ = why; };
+  subscribe_message<nico_lcm::joint_state_t>(
+      *bus_, options_.state_channel,
+      [this](const nico_lcm::joint_state_t& msg) {
+        const auto n = static_cast<std::size_t>(msg.num_joints);
+        if (msg.name.size() != n || msg.encoder_counts.size() != n || msg.stalled.size() != n)
+          throw DecodeError("joint_state_t: array sizes disagree with num_joints");
+        if (freshness_.check(msg.utime, options_.clock()) != Freshness::kFresh) return;
+        if (names_.empty()) {
+          names_ = msg.name;
+        } else if (msg.name != names_) {
+          last_error_ = "joint_state_t names changed";
+          return;
+        }
+        counts_.assign(msg.encoder_counts.begin(), msg.encoder_counts.end());
+        stalled_.assign(msg.stalled.begin(), msg.stalled.end());
+        state_utime_ = msg.utime;
+        calibrated_ = msg.calibrated;
+        ++states_;
+      },
+      keep_error);
+  subscribe_message<nico_lcm::motor_info_t>(
+      *bus_, options_.info_channel,
+      [this, info](const nico_lcm::motor_info_t& msg) {
+        const auto n = static_cast<std::size_t>(msg.num_joints);
+        if (msg.name.size() != n || msg.counts_per_unit.size() != n || msg.max_effort.size() != n)
+          throw DecodeError("motor_info_t: array sizes disagree with num_joints");
+        for (std::size_t i = 0; i < n; ++i) (*info)[msg.name[i]] = {msg.counts_per_unit[i], msg.max_effort[i]};
+        if (have_info_ || names_.empty()) return;
+        std::vector<double> cpu, effort;
+        for (const auto& name : names_) {
+          const auto it = info->find(name);
+          if (it == info->end()) return;
+          cpu.push_back(it->second.first);
+          effort.push_back(it->second.second);
+        }
+        counts_per_unit_ = cpu;
+        max_effort_ = effort;
+        have_info_ = true;
+      },
+      keep_error);
   wait_for(
       options_.connect_timeout,
       [this] {
@@ -144,8 +142,7 @@ void LcmMotorDriver::command(int joint, int64_t target_counts, double max_veloci
   msg.target_counts = {target_counts};
   msg.max_velocity = {max_velocity};
   msg.max_effort = {max_effort};
-  const auto bytes = encode_message(msg);
-  bus_->publish(options_.command_channel, bytes.data(), bytes.size());
+  publish_message(*bus_, options_.command_channel, msg);
 }
 
 void LcmMotorDriver::publish_stop(const std::vector<int>& joints) {
@@ -159,8 +156,7 @@ void LcmMotorDriver::publish_stop(const std::vector<int>& joints) {
     msg.max_velocity.push_back(0.0);
     msg.max_effort.push_back(0.0);
   }
-  const auto bytes = encode_message(msg);
-  bus_->publish(options_.command_channel, bytes.data(), bytes.size());
+  publish_message(*bus_, options_.command_channel, msg);
 }
 
 void LcmMotorDriver::stop(int joint) {
@@ -183,8 +179,7 @@ void LcmMotorDriver::tick() {
 }
 
 void LcmMotorDriver::publish_calibration(const drivers::CalibratedJoints& joints) {
-  const auto bytes = encode_message(to_message(joints, options_.clock()));
-  bus_->publish(options_.calibration_channel, bytes.data(), bytes.size());
+  publish_message(*bus_, options_.calibration_channel, to_message(joints, options_.clock()));
 }
 
 }  // namespace nico::runtime

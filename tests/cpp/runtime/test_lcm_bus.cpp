@@ -4,6 +4,7 @@
 
 #include "nico/runtime/message_codec.hpp"
 #include "nico/runtime/message_echo.hpp"
+#include "nico/runtime/typed_bus.hpp"
 
 using nico::runtime::LcmBus;
 
@@ -44,3 +45,31 @@ TEST(LcmBus, EchoAnswersWellFormedAndCountsMalformed) {
 }
 
 TEST(LcmBus, BadUrlIsAClearError) { EXPECT_THROW(LcmBus("nosuchprovider://x"), std::runtime_error); }
+
+TEST(TypedBus, HandlerGetsDecodedMessagesAndErrorsGetTheReasonWhileTheSubscriptionGoesOn) {
+  LcmBus bus("memq://");
+  std::vector<int64_t> utimes;
+  std::vector<std::string> errors;
+  nico::runtime::subscribe_message<nico_lcm::imu_t>(
+      bus, "NICO_IMU",
+      [&](const nico_lcm::imu_t& imu) {
+        if (imu.utime < 0) throw std::invalid_argument("negative utime");
+        utimes.push_back(imu.utime);
+      },
+      [&](const std::string& why) { errors.push_back(why); });
+  nico_lcm::imu_t imu{};
+  for (const int64_t utime : {5, -1, 6}) {
+    imu.utime = utime;
+    nico::runtime::publish_message(bus, "NICO_IMU", imu);
+  }
+  const std::vector<uint8_t> garbage = {1, 2, 3};
+  bus.publish("NICO_IMU", garbage.data(), garbage.size());
+  imu.utime = 7;
+  nico::runtime::publish_message(bus, "NICO_IMU", imu);
+  while (bus.handle(50)) {
+  }
+  EXPECT_EQ(utimes, (std::vector<int64_t>{5, 6, 7}));
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_EQ(errors[0], "negative utime");
+  EXPECT_NE(errors[1].find("malformed imu_t"), std::string::npos) << errors[1];
+}
