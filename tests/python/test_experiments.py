@@ -115,7 +115,7 @@ def test_figure_links_are_relative_to_the_reproduction_file(tmp_path):
 
 
 def test_every_experiment_runs_quick(tmp_path):
-    """The whole `nico experiment all --quick` (about 40 s on two busy cores)."""
+    """The whole `nico experiment all --quick`: every experiment runs; the table reads what each reports."""
     out = nico_experiment("all", "--quick", "--workers", "2", "--out", str(tmp_path), "--json", timeout=900)
     result = json_line(out.stdout)
     assert out.returncode == 0, out.stderr
