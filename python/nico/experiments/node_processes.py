@@ -12,14 +12,13 @@ from __future__ import annotations
 import contextlib
 import dataclasses
 import json
-import sys
 import time
 from collections.abc import Iterator
 from pathlib import Path
 
 from nico._core import drivers
 from nico.core.robot_description import NICO, RobotDescription
-from nico.robot.launcher import Launcher, NodeSpec, describe_exit
+from nico.robot.launcher import Launcher, NodeSpec, describe_exit, node_binary
 from nico.robot.sim_over_lcm import NoAnswerError
 
 #: The LCM URL of a run's processes: multicast that stays on this machine, with receive buffers that hold two
@@ -49,17 +48,11 @@ class ProcessOptions:
 def check_receive_buffer() -> None:
     """ProcessesError, saying what to do, if the kernel would cap LCM's receive buffers below RECEIVE_BUFFER:
     stereo pairs would then be dropped."""
-    if RMEM_MAX.exists() and int(RMEM_MAX.read_text()) < RECEIVE_BUFFER:
+    if RMEM_MAX.exists() and (rmem_max := int(RMEM_MAX.read_text())) < RECEIVE_BUFFER:
         raise ProcessesError(
-            f"net.core.rmem_max is {int(RMEM_MAX.read_text())} bytes; LCM needs {RECEIVE_BUFFER} for the "
+            f"net.core.rmem_max is {rmem_max} bytes; LCM needs {RECEIVE_BUFFER} for the "
             f"stereo pairs: sudo sysctl -w net.core.rmem_max={RECEIVE_BUFFER}"
         )
-
-
-def binary(name: str) -> str:
-    """A nico binary: beside this Python's (the venv's bin), else on PATH."""
-    here = Path(sys.executable).parent / name
-    return str(here) if here.exists() else name
 
 
 def nico_sim_command(
@@ -71,7 +64,8 @@ def nico_sim_command(
 ) -> list[str]:
     """nico-sim as an in-process simulated robot in ``scene`` powered on with ``seed`` is: calibrated at
     power-on (lock-step, as Robot.calibrate is), no joint-command watchdog (the lock-step robot has none)."""
-    command = [binary("nico-sim"), "--lcm-url", options.url, "--robot", description.path, "--scene", scene]
+    command = [node_binary("nico-sim"), "--lcm-url", options.url, "--robot", description.path]
+    command += ["--scene", scene]
     command += ["--seed", str(seed), "--speed", repr(options.speed)]
     command += ["--calibrate", "--images-on-request", "--truth", "--watchdog", "0", "--json"]
     return command + (["--gyro-ideal"] if ideal_gyro else [])

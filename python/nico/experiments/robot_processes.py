@@ -10,7 +10,8 @@ from collections.abc import Callable
 import numpy as np
 
 from nico.core.learning import Rbfn
-from nico.experiments.node_processes import TICK_S, NodeProcesses, ProcessOptions, binary, nico_sim_command
+from nico.experiments.node_processes import TICK_S, NodeProcesses, ProcessOptions, nico_sim_command
+from nico.robot.launcher import node_binary
 from nico.robot.sim_over_lcm import SimOverLcm
 from nico.skills.babbling import BabbleConfig, to_start_posture
 from nico.skills.reach_args import nico_point_args, nico_reach_args
@@ -41,7 +42,7 @@ class RobotProcesses(NodeProcesses):
         self.reacher = RobotReacher.over_lcm(world, net, self.config, self.pointing)
         args = (nico_point_args if self.pointing else nico_reach_args)(self.reacher, self.model_path)
         args += ["--lockstep", "--lcm-url", self.options.url, "--json"]
-        self.add("reach", [binary("nico-reach"), *args], "nico-reach:")
+        self.add("reach", [node_binary("nico-reach"), *args], "nico-reach:")
 
 
 def reaches(

@@ -12,10 +12,17 @@ import os
 import shlex
 import signal
 import subprocess
+import sys
 import time
 from pathlib import Path
 
 _PR_SET_PDEATHSIG = 1
+
+
+def node_binary(name: str) -> str:
+    """A nico binary: beside this Python's (the venv's bin), else on PATH."""
+    here = Path(sys.executable).parent / name
+    return str(here) if here.exists() else name
 
 
 def _die_with_the_launcher() -> None:  # in the child, before exec

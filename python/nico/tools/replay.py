@@ -7,7 +7,6 @@ from __future__ import annotations
 
 import signal
 import subprocess
-import sys
 import time
 from pathlib import Path
 
@@ -15,6 +14,7 @@ import lcm
 import nico_lcm
 import numpy as np
 
+from nico.robot.launcher import node_binary
 from nico.robot.message_bus import tick_message
 
 #: What nico-reach hears, not what it says.
@@ -59,8 +59,7 @@ def replay(
     bus.subscribe(
         "NICO_JOINT_COMMAND", lambda _, d: replayed.append(list(nico_lcm.joint_command_t.decode(d).position))
     )
-    binary = Path(sys.executable).parent / "nico-reach"
-    command = [str(binary), "--lockstep", "--lcm-url", url, "--json", *reach_args]
+    command = [node_binary("nico-reach"), "--lockstep", "--lcm-url", url, "--json", *reach_args]
     with open(output or "/dev/null", "w") as out:
         reach = subprocess.Popen(command, stdout=out, stderr=subprocess.STDOUT)
         try:
